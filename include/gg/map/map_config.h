@@ -1,0 +1,23 @@
+#ifndef GG_MAP_MAP_CONFIG_H_
+#define GG_MAP_MAP_CONFIG_H_
+
+namespace gg::map {
+
+/// Parameters of the robot's occupancy map. Defaults are DSVP's OctoMap settings.
+struct MapConfig {
+  double resolution = 0.3;           ///< Voxel edge length (m).
+  double prob_hit = 0.65;            ///< Occupancy probability update for an endpoint.
+  double prob_miss = 0.4;            ///< Occupancy probability update for a traversed voxel.
+  double clamp_min = 0.12;           ///< Lower clamping probability.
+  double clamp_max = 0.97;           ///< Upper clamping probability.
+  double occupancy_threshold = 0.7;  ///< A voxel at or above this probability is occupied.
+  double max_range = 15.0;           ///< Scan insertion range (m); farther points carve free space.
+
+  /// Throws gg::ConfigError naming every invalid field.
+  void validate() const;
+  bool operator==(const MapConfig& o) const;
+};
+
+}  // namespace gg::map
+
+#endif  // GG_MAP_MAP_CONFIG_H_

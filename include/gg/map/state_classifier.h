@@ -1,0 +1,103 @@
+#ifndef GG_MAP_STATE_CLASSIFIER_H_
+#define GG_MAP_STATE_CLASSIFIER_H_
+
+#include <cstdint>
+#include <optional>
+
+#include "gg/common/types.h"
+#include "gg/map/occupancy_map.h"
+#include "gg/map/robot_collision.h"
+#include "gg/map/robot_config.h"
+
+namespace gg::map {
+
+/// Class of a robot state for the planner.
+enum class StateClass : std::uint8_t {
+  kFree,          ///< Traversable, collision free and observed.
+  kOccupied,      ///< Body collides with a known obstacle, or the terrain is untraversable.
+  kUnknown,       ///< Footprint floor or the slab around the sensor is not observed (frontier).
+  kOutsideWindow  ///< Outside the planning window.
+};
+
+/// Human-readable name ("free", "occupied", "unknown", "outside_window").
+const char* toString(StateClass c);
+
+/// Axis-aligned planning window in x and y around a centre (DSVP's sliding window).
+struct Window {
+  Vec2 center = Vec2::Zero();
+  Vec2 half_extent = Vec2(15.0, 15.0);
+  bool contains(double x, double y) const;
+};
+
+/// Result of classifying one state.
+struct StateResult {
+  StateClass state = StateClass::kUnknown;
+  double ground_z = 0.0;         ///< Ground height under the footprint (reference if unknown).
+  Vec3 position = Vec3::Zero();  ///< Sensor position: (x, y, ground_z + sensor_height).
+};
+
+/// Result of classifying a motion: the first failing sample and its class.
+struct MotionResult {
+  StateClass state = StateClass::kFree;  ///< kFree when the whole motion is valid.
+  double fraction = 1.0;                 ///< Fraction along the motion of the failing sample.
+  Vec3 failure_point = Vec3::Zero();     ///< Sensor position of the failing sample.
+  double last_valid_fraction = 1.0;      ///< Fraction of the last valid sample.
+  Vec3 last_valid = Vec3::Zero();        ///< Sensor position of the last valid sample.
+};
+
+/// Classifies robot states and motions against the robot's map (the planner's one query).
+///
+/// Rules, in order: outside the window; terrain (the ground of every map column under the
+/// footprint is searched within +-(max_step + res/2) of the reference ground: a column observed
+/// free all the way down is a drop, a height spread beyond the step or slope limit is a step,
+/// both untraversable = occupied; too few columns with observed ground = unknown); FCL body
+/// collision against known occupied cells = occupied; any unknown cell in the slab of
+/// +-observed_half_height around the sensor over the footprint = unknown; otherwise free.
+/// Occupied takes precedence over unknown. Half a voxel of height tolerance absorbs the map's
+/// height quantisation.
+///
+/// Thread safety: every method is const and may run concurrently, as long as the map is not
+/// written meanwhile.
+class StateClassifier {
+ public:
+  /// Keeps a reference to `map`, which must outlive the classifier.
+  StateClassifier(const OccupancyMap& map, const RobotConfig& robot);
+
+  /// Sets or clears (nullopt) the planning window.
+  void setWindow(const std::optional<Window>& window) { window_ = window; }
+  const std::optional<Window>& window() const { return window_; }
+  const RobotConfig& robot() const { return robot_; }
+  const OccupancyMap& map() const { return map_; }
+
+  /// Spacing of the samples along a motion (m); default half the map resolution.
+  double motionStep() const { return motion_step_; }
+  /// @throws ConfigError when step is not positive.
+  void setMotionStep(double step);
+
+  /// Classifies the robot standing at (x, y), with ground searched near `ref_ground_z`.
+  StateResult classifyAt(double x, double y, double ref_ground_z, double yaw = 0.0) const;
+  /// Classifies a state given by its sensor position (reference ground = z - sensor_height).
+  StateResult classify(const Vec3& sensor_position, double yaw = 0.0) const;
+  /// Classifies the straight motion between two sensor positions; the robot follows the terrain
+  /// (each sample's ground is searched near the previous sample's ground).
+  MotionResult classifyMotion(const Vec3& from, const Vec3& to, double yaw = 0.0) const;
+
+ private:
+  struct Terrain {
+    StateClass state;
+    double ground_z;
+  };
+  Terrain terrainAt(double x, double y, double ref_ground_z) const;
+  bool slabObserved(double x, double y, double sensor_z) const;
+
+  const OccupancyMap& map_;
+  RobotConfig robot_;
+  RobotCollision collision_;
+  std::optional<Window> window_;
+  double motion_step_;
+  double tolerance_;
+};
+
+}  // namespace gg::map
+
+#endif  // GG_MAP_STATE_CLASSIFIER_H_

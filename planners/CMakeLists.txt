@@ -1,0 +1,5 @@
+# All OMPL-facing code lives here; the core (map, sensor, hull, gain) never includes OMPL.
+gg_add_library(planners
+  SOURCES src/map_validity_checker.cpp
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC_DEPS gg::map gg::ompl)
