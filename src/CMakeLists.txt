@@ -15,3 +15,28 @@ gg_add_library(map
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common gg_octomap
   PRIVATE_DEPS fcl)
+
+gg_add_library(world
+  SOURCES world/dense_grid.cpp world/world_spec.cpp world/world_builder.cpp
+          world/ground_truth.cpp world/reachability.cpp world/mesh_voxelizer.cpp
+          world/known_map.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::common gg::map
+  PRIVATE_DEPS gg_octomap assimp::assimp)
+
+gg_add_library(sensor
+  SOURCES sensor/simulated_lidar.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::world)
+
+gg_add_library(io
+  SOURCES io/png_writer.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::common)
+
+# config is the only module that includes yaml-cpp.
+gg_add_library(config
+  SOURCES config/yaml_reader.cpp config/world_loader.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::world gg::sensor
+  PRIVATE_DEPS yaml-cpp)

@@ -17,3 +17,6 @@ function(gg_add_test name)
 endfunction()
 
 gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp DEPS gg::map)
+gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
+            DEPS gg::world gg::config gg_octomap)
+gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp DEPS gg::io)

@@ -149,11 +149,11 @@ void checkImage(const RgbImage& image) {
 void RgbImage::set(int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   if (x < 0 || y < 0 || x >= width || y >= height) {
     throw ConfigError("png: pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                      ") is outside the " + std::to_string(width) + " x " +
-                      std::to_string(height) + " image");
+                      ") is outside the " + std::to_string(width) + " x " + std::to_string(height) +
+                      " image");
   }
-  const std::size_t i =
-      3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+  const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                             static_cast<std::size_t>(x));
   if (i + 2 >= rgb.size()) {
     throw ConfigError("png: pixel buffer holds " + std::to_string(rgb.size()) +
                       " bytes, too few for a " + std::to_string(width) + " x " +
@@ -198,7 +198,8 @@ void writePng(const std::string& path, const RgbImage& image) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) fail("cannot open temporary file '" + tmp + "'");
-    out.write(reinterpret_cast<const char*>(file.data()), static_cast<std::streamsize>(file.size()));
+    out.write(reinterpret_cast<const char*>(file.data()),
+              static_cast<std::streamsize>(file.size()));
     out.close();
     if (!out) fail("writing temporary file '" + tmp + "' failed");
   }

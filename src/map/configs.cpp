@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "gg/common/config_checks.h"
@@ -29,6 +30,13 @@ bool MapConfig::operator==(const MapConfig& o) const {
 
 double RobotConfig::footprintRadius() const {
   return shape == Shape::kCylinder ? radius : 0.5 * std::hypot(length, width);
+}
+
+bool RobotConfig::terrainTooRough(double spread, double tolerance) const {
+  constexpr double kRadToDeg = 57.29577951308232;
+  const double slope_deg =
+      std::atan2(std::max(0.0, spread - tolerance), 2.0 * footprintRadius()) * kRadToDeg;
+  return spread > max_step + tolerance || slope_deg > max_slope_deg;
 }
 
 void RobotConfig::validate() const {

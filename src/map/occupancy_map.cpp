@@ -57,8 +57,8 @@ OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
 }
 
 void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origin) {
-  octomap::Pointcloud cloud;
-  cloud.reserve(points.size());
+  octomap::Pointcloud& cloud = scratch_;
+  cloud.clear();
   for (const Vec3& p : points) {
     cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
                     static_cast<float>(p.z()));

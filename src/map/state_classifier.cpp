@@ -8,8 +8,6 @@
 namespace gg::map {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Squared distance from a point to an axis-aligned square cell given by its centre.
 double squaredDistanceToCell(double x, double y, double cx, double cy, double half) {
   const double dx = std::max(0.0, std::abs(x - cx) - half);
@@ -94,11 +92,7 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
   }
   const int needed = std::max(1, static_cast<int>(std::ceil(robot_.min_floor_support * columns)));
   if (grounded < needed) return {StateClass::kUnknown, grounded > 0 ? hi : ref};
-  const double spread = hi - lo;
-  const double slope_deg = std::atan2(std::max(0.0, spread - tolerance_), 2.0 * r) * 180.0 / kPi;
-  if (spread > robot_.max_step + tolerance_ || slope_deg > robot_.max_slope_deg) {
-    return {StateClass::kOccupied, hi};
-  }
+  if (robot_.terrainTooRough(hi - lo, tolerance_)) return {StateClass::kOccupied, hi};
   if (std::abs(hi - ref) > reach) return {StateClass::kOccupied, hi};
   return {StateClass::kFree, hi};
 }

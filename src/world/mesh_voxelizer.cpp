@@ -1,9 +1,6 @@
 #include "gg/world/mesh_voxelizer.h"
 
 #include <algorithm>
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <climits>
 #include <cmath>
 #include <cstddef>
@@ -13,6 +10,11 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Geometry>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 
 #include "gg/common/config_checks.h"
 #include "gg/common/error.h"
@@ -51,8 +53,8 @@ bool separatedOnAxis(const Eigen::Vector3d& axis, const Eigen::Vector3d& a,
   const double pa = axis.dot(a);
   const double pb = axis.dot(b);
   const double pc = axis.dot(c);
-  const double radius = half.x() * std::abs(axis.x()) + half.y() * std::abs(axis.y()) +
-                        half.z() * std::abs(axis.z());
+  const double radius =
+      half.x() * std::abs(axis.x()) + half.y() * std::abs(axis.y()) + half.z() * std::abs(axis.z());
   return std::min({pa, pb, pc}) > radius || std::max({pa, pb, pc}) < -radius;
 }
 
@@ -86,7 +88,7 @@ bool triangleOverlapsBox(const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
   // although it overlaps both the triangle's bounding box and its plane.
   for (const Eigen::Vector3d& e : edges) {
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(k).cross(e);
+      const Eigen::Vector3d axis = Eigen::Vector3d(Eigen::Vector3d::Unit(k)).cross(e);
       if (separatedOnAxis(axis, a, b, c, half)) return false;
     }
   }
@@ -296,7 +298,9 @@ TriangleMesh loadTriangleMesh(const std::string& path) {
   const std::string where = "mesh file '" + path + "': ";
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(where + "does not exist");
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(where + "is not a regular file");
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(where + "is not a regular file");
+  }
 
   Assimp::Importer importer;
   const aiScene* scene =

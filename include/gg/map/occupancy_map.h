@@ -63,6 +63,7 @@ class OccupancyMap {
  private:
   MapConfig config_;
   std::shared_ptr<octomap::OcTree> tree_;
+  octomap::Pointcloud scratch_;  // reused by insertScan so that scans do not allocate
   std::uint64_t revision_ = 0;
 };
 

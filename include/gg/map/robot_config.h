@@ -30,6 +30,11 @@ struct RobotConfig {
 
   /// Radius of the disc that contains the footprint (the box's half diagonal).
   double footprintRadius() const;
+  /// The terrain rule shared by the map classifier and the ground-truth flood fill: true when
+  /// the ground heights under the footprint spread by more than the step limit, or, as a slope
+  /// across the footprint's diameter, exceed the slope limit. `tolerance` (half a voxel) absorbs
+  /// the height quantisation of a voxel map.
+  bool terrainTooRough(double spread, double tolerance) const;
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;
   bool operator==(const RobotConfig& o) const;

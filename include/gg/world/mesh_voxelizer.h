@@ -1,9 +1,10 @@
 #ifndef GG_WORLD_MESH_VOXELIZER_H_
 #define GG_WORLD_MESH_VOXELIZER_H_
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "gg/world/dense_grid.h"
 

@@ -1,0 +1,111 @@
+#ifndef GG_WORLD_WORLD_SPEC_H_
+#define GG_WORLD_WORLD_SPEC_H_
+
+#include <string>
+#include <vector>
+
+#include "gg/common/types.h"
+
+namespace gg::world {
+
+/// A door opening in a wall, measured along the wall from its start point.
+struct DoorSpec {
+  double at = 0.0;      ///< Distance of the opening's centre from the wall start (m).
+  double width = 1.0;   ///< Opening width (m).
+  double height = 2.1;  ///< Opening height above the floor (m).
+};
+
+/// A straight wall segment standing on the floor.
+struct WallSpec {
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+  double thickness = 0.2;
+  double height = 2.5;
+  std::vector<DoorSpec> doors;
+};
+
+/// A solid axis-aligned box (furniture, pillars, raised platforms).
+struct BoxSpec {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+};
+
+/// A vertical cylinder (pillar, tree trunk) standing on the floor.
+struct CylinderSpec {
+  Vec2 center = Vec2::Zero();
+  double radius = 0.2;
+  double height = 2.5;
+};
+
+/// A railing: posts plus horizontal rails. The LiDAR sees through the gaps between rails while
+/// the robot's body cannot pass.
+struct RailingSpec {
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+  double post_spacing = 1.2;           ///< Distance between posts (m).
+  double post_size = 0.08;             ///< Square post edge (m).
+  double height = 1.1;                 ///< Post height (m).
+  std::vector<double> rails = {0.35};  ///< Rail centre heights above the floor (m).
+  double rail_thickness = 0.06;        ///< Rail cross-section edge (m).
+};
+
+/// A shrub or traffic cone: lower than the sensor, taller than the step limit.
+struct ShrubSpec {
+  enum class Kind { kShrub, kCone };
+  Kind kind = Kind::kShrub;
+  Vec2 center = Vec2::Zero();
+  double radius = 0.4;  ///< Radius at the base (m).
+  double height = 0.5;
+};
+
+/// A raised step or platform: the floor inside the rectangle is `height` higher.
+struct StepSpec {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+  double height = 0.4;
+};
+
+/// A ditch: the floor inside the rectangle is removed down to `depth` below the floor.
+struct DitchSpec {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+  double depth = 1.0;
+};
+
+/// A ramp rising linearly from `from` to `to` by `rise`, `width` wide.
+struct RampSpec {
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+  double width = 1.5;
+  double rise = 0.5;
+};
+
+/// A ground-truth world described by primitives (the YAML world format), or by a file.
+struct WorldSpec {
+  std::string name = "world";
+  double resolution = 0.1;  ///< Voxel size of the ground truth (m).
+  Aabb bounds;              ///< World box; the floor covers its xy extent.
+  Pose2 start;              ///< Robot start (ground contact centre and heading).
+  double floor_height = 0.0;
+  double floor_thickness = 0.2;
+  /// Ground truth from a file (.bt/.ot/.stl/.obj/.ply) instead of, or below, the primitives.
+  std::string source_file;
+  bool source_unknown_is_occupied = true;  ///< For octree files: unknown cells block rays.
+  bool source_solid = false;               ///< For meshes: fill closed volumes.
+  bool has_floor = true;
+  std::vector<WallSpec> walls;
+  std::vector<BoxSpec> boxes;
+  std::vector<CylinderSpec> cylinders;
+  std::vector<RailingSpec> railings;
+  std::vector<ShrubSpec> shrubs;
+  std::vector<StepSpec> steps;
+  std::vector<DitchSpec> ditches;
+  std::vector<RampSpec> ramps;
+
+  /// Throws gg::ConfigError naming the element and field of every invalid value.
+  void validate() const;
+};
+
+}  // namespace gg::world
+
+#endif  // GG_WORLD_WORLD_SPEC_H_

@@ -1,0 +1,124 @@
+#include "yaml_reader.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "gg/common/error.h"
+
+namespace gg::config {
+
+YAML::Node loadYamlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (missing or unreadable)");
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": invalid YAML: " + e.what());
+  }
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap()) {
+    throw ConfigError(file_ + ": " + (path_.empty() ? std::string("top level") : path_) +
+                      ": expected a mapping of keys to values");
+  }
+}
+
+std::string YamlMap::where(const std::string& key) const {
+  return file_ + ": " + (path_.empty() ? key : path_ + "." + key);
+}
+
+void YamlMap::fail(const std::string& key, const std::string& problem) const {
+  throw ConfigError(where(key) + ": " + problem);
+}
+
+bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node YamlMap::get(const std::string& key) {
+  read_.insert(key);
+  return node_[key];
+}
+
+double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
+  if (!n.IsScalar()) fail(key, "expected a number");
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(n, v)) fail(key, "expected a number, got '" + n.Scalar() + "'");
+  if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + n.Scalar() + "'");
+  return v;
+}
+
+double YamlMap::number(const std::string& key, double fallback) {
+  const YAML::Node n = get(key);
+  return n ? toNumber(n, key) : fallback;
+}
+
+double YamlMap::number(const std::string& key) {
+  const YAML::Node n = get(key);
+  if (!n) fail(key, "is required");
+  return toNumber(n, key);
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback) {
+  const YAML::Node n = get(key);
+  if (!n) return fallback;
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false");
+  return v;
+}
+
+std::string YamlMap::string(const std::string& key, const std::string& fallback) {
+  const YAML::Node n = get(key);
+  if (!n) return fallback;
+  if (!n.IsScalar()) fail(key, "expected a string");
+  return n.Scalar();
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<double>& fallback) {
+  const YAML::Node n = get(key);
+  if (!n) return fallback;
+  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(toNumber(n[i], key + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+Vec2 YamlMap::vec2(const std::string& key) {
+  const std::vector<double> v = numbers(key, {});
+  if (v.size() != 2) fail(key, "expected a list [x, y] of 2 numbers");
+  return Vec2(v[0], v[1]);
+}
+
+Vec3 YamlMap::vec3(const std::string& key) {
+  const std::vector<double> v = numbers(key, {});
+  if (v.size() != 3) fail(key, "expected a list [x, y, z] of 3 numbers");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  const YAML::Node n = get(key);
+  if (!n) fail(key, "is required");
+  return YamlMap(n, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+void YamlMap::forEach(const std::string& key, const std::function<void(YamlMap&)>& f) {
+  const YAML::Node n = get(key);
+  if (!n) return;
+  if (!n.IsSequence()) fail(key, "expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    YamlMap m(n[i], file_, (path_.empty() ? key : path_ + "." + key) + "[" + std::to_string(i) + "]");
+    f(m);
+    m.finish();
+  }
+}
+
+void YamlMap::finish() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (read_.count(key) == 0) fail(key, "unknown key");
+  }
+}
+
+}  // namespace gg::config

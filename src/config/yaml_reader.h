@@ -1,0 +1,56 @@
+#ifndef GG_SRC_CONFIG_YAML_READER_H_
+#define GG_SRC_CONFIG_YAML_READER_H_
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gg/common/types.h"
+
+namespace gg::config {
+
+/// Strict reader of one YAML mapping: typed getters with defaults, and finish() rejects any key
+/// that was not read, so a misspelt key is an error instead of a silent default. Every message
+/// names the file and the dotted key path.
+class YamlMap {
+ public:
+  /// @throws ConfigError when `node` is not a mapping.
+  YamlMap(const YAML::Node& node, std::string file, std::string path);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key, double fallback);
+  double number(const std::string& key);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  Vec2 vec2(const std::string& key);
+  Vec3 vec3(const std::string& key);
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
+  /// Sub-mapping; the caller must call finish() on it.
+  YamlMap map(const std::string& key);
+  /// Calls f for every element (a mapping) of the list under key; absent key = empty list.
+  void forEach(const std::string& key, const std::function<void(YamlMap&)>& f);
+  /// @throws ConfigError listing every key that was present but never read.
+  void finish() const;
+
+  std::string where(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
+
+ private:
+  YAML::Node get(const std::string& key);
+  double toNumber(const YAML::Node& n, const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+/// Loads a YAML file. @throws InputError naming the file when it is missing or malformed.
+YAML::Node loadYamlFile(const std::string& path);
+
+}  // namespace gg::config
+
+#endif  // GG_SRC_CONFIG_YAML_READER_H_

@@ -1,0 +1,92 @@
+#include "gg/world/ground_truth.h"
+
+#include <octomap/OcTree.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "gg/common/error.h"
+
+namespace gg::world {
+
+GroundTruth::GroundTruth(std::string name, DenseGrid grid, const Pose2& start,
+                         double start_probe_z)
+    : name_(std::move(name)), grid_(std::move(grid)), start_(start), start_probe_z_(start_probe_z) {}
+
+std::shared_ptr<octomap::OcTree> GroundTruth::toOctree() const {
+  auto tree = std::make_shared<octomap::OcTree>(grid_.resolution());
+  const float occupied = tree->getClampingThresMaxLog();
+  const Index3& d = grid_.dims();
+  constexpr int kKeyOffset = 32768;  // octomap's tree_max_val at the default depth of 16
+  for (int k = 0; k < d.z(); ++k) {
+    for (int j = 0; j < d.y(); ++j) {
+      for (int i = 0; i < d.x(); ++i) {
+        const Index3 l(i, j, k);
+        if (grid_.at(l) != CellState::kOccupied) continue;
+        const Index3 g = grid_.origin() + l + Index3::Constant(kKeyOffset);
+        tree->setNodeValue(octomap::OcTreeKey(g.x(), g.y(), g.z()), occupied, /*lazy_eval=*/true);
+      }
+    }
+  }
+  tree->updateInnerOccupancy();
+  tree->prune();
+  return tree;
+}
+
+void GroundTruth::writeOctree(const std::string& path) const {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError(path + ": cannot open for writing");
+    if (!toOctree()->writeBinary(out) || !out.flush()) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": write failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot move the finished file into place");
+  }
+}
+
+GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_occupied,
+                                  const std::string& name, const Pose2& start,
+                                  double start_probe_z) {
+  if (tree.size() == 0) throw InputError(name + ": the octree is empty");
+  double x0, y0, z0, x1, y1, z1;
+  tree.getMetricMin(x0, y0, z0);
+  tree.getMetricMax(x1, y1, z1);
+  const double res = tree.getResolution();
+  // One spare cell on every side keeps rays that leave the known volume inside the grid.
+  DenseGrid grid(res, Vec3(x0 - res, y0 - res, z0 - res), Vec3(x1 + res, y1 + res, z1 + res),
+                 unknown_is_occupied ? CellState::kUnknown : CellState::kFree);
+  const Index3& d = grid.dims();
+  // The spare border is not observed: it is empty so that rays and the flood fill end cleanly.
+  for (int k = 0; k < d.z(); ++k) {
+    for (int j = 0; j < d.y(); ++j) {
+      for (int i = 0; i < d.x(); ++i) {
+        if (i == 0 || j == 0 || k == 0 || i == d.x() - 1 || j == d.y() - 1 || k == d.z() - 1) {
+          grid.set(Index3(i, j, k), CellState::kFree);
+        }
+      }
+    }
+  }
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const CellState s = tree.isNodeOccupied(*it) ? CellState::kOccupied : CellState::kFree;
+    const double half = 0.5 * it.getSize();
+    const Vec3 c(it.getX(), it.getY(), it.getZ());
+    const Index3 lo = grid.globalIndex(c - Vec3::Constant(half - 0.5 * res)) - grid.origin();
+    const Index3 hi = grid.globalIndex(c + Vec3::Constant(half - 0.5 * res)) - grid.origin();
+    for (int k = lo.z(); k <= hi.z(); ++k) {
+      for (int j = lo.y(); j <= hi.y(); ++j) {
+        for (int i = lo.x(); i <= hi.x(); ++i) {
+          const Index3 l(i, j, k);
+          if (grid.inBounds(l)) grid.set(l, s);
+        }
+      }
+    }
+  }
+  return GroundTruth(name, std::move(grid), start, start_probe_z);
+}
+
+}  // namespace gg::world
