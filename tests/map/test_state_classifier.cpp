@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "gg/common/error.h"
+#include "gg/map/robot_collision.h"
+#include "gg/map/state_classifier.h"
+#include "support/map_builders.h"
+
+namespace gg::map {
+namespace {
+
+// An observed 9 m x 9 m floor with a wall whose face is at x = 3.0 (a cell boundary at 0.3 m),
+// a ditch at x in [-2.1, -1.2), a 0.6 m platform at y in [4.2, 6) and unobserved space beyond.
+class ClassifierTest : public ::testing::Test {
+ protected:
+  ClassifierTest() : map_(MapConfig()) {
+    test::makeObservedFloor(map_, Vec2(-3.0, -3.0), Vec2(6.0, 6.0));
+    test::fillBox(map_, Vec3(3.0, -3.0, 0.0), Vec3(3.6, 6.0, 2.4), CellState::kOccupied);
+    test::fillBox(map_, Vec3(-2.1, -3.0, -1.5), Vec3(-1.2, 6.0, 0.0), CellState::kFree);
+    test::fillBox(map_, Vec3(-3.0, 4.2, 0.0), Vec3(3.0, 6.0, 0.6), CellState::kOccupied);
+    classifier_ = std::make_unique<StateClassifier>(map_, RobotConfig());
+  }
+  StateClass at(double x, double y) const { return classifier_->classifyAt(x, y, 0.0).state; }
+
+  OccupancyMap map_;
+  std::unique_ptr<StateClassifier> classifier_;
+};
+
+TEST_F(ClassifierTest, WallAtRadiusMinusAndPlusEpsilon) {
+  const double r = RobotConfig().radius;
+  EXPECT_EQ(at(3.0 - r - 0.01, 1.35), StateClass::kFree);
+  EXPECT_EQ(at(3.0 - r + 0.01, 1.35), StateClass::kOccupied);
+  const StateResult s = classifier_->classifyAt(0.0, 0.0, 0.0);
+  EXPECT_NEAR(s.ground_z, 0.0, 1e-9);
+  EXPECT_NEAR(s.position.z(), 0.75, 1e-9);
+}
+
+TEST_F(ClassifierTest, FclBodyCollisionAtRadiusPlusMinusEpsilon) {
+  RobotCollision fcl(map_.octree(), RobotConfig(), 0.7);
+  const double r = RobotConfig().radius;
+  EXPECT_FALSE(fcl.collides(Vec3(3.0 - r - 1e-3, 1.35, 0.4), 0.0));
+  EXPECT_TRUE(fcl.collides(Vec3(3.0 - r + 1e-3, 1.35, 0.4), 0.0));
+  // The body floats 0.2 m above the floor, so the floor itself never collides.
+  EXPECT_FALSE(fcl.collides(Vec3(0.0, 0.0, 0.4), 0.0));
+}
+
+TEST_F(ClassifierTest, DitchAndStepAreUntraversableUnknownIsFrontier) {
+  EXPECT_EQ(at(-1.65, 0.0), StateClass::kOccupied);  // observed hole: a negative obstacle
+  EXPECT_EQ(at(0.0, 4.8), StateClass::kOccupied);    // 0.6 m platform above the step limit
+  EXPECT_EQ(at(0.0, 7.5), StateClass::kUnknown);     // never observed
+  EXPECT_EQ(at(0.0, 0.0), StateClass::kFree);
+}
+
+TEST_F(ClassifierTest, WindowGivesOutsideWindow) {
+  classifier_->setWindow(Window{Vec2(0.0, 0.0), Vec2(2.0, 2.0)});
+  EXPECT_EQ(at(1.9, 0.0), StateClass::kFree);
+  EXPECT_EQ(at(2.1, 0.0), StateClass::kOutsideWindow);
+}
+
+TEST_F(ClassifierTest, MotionReportsFirstFailingSampleAndClass) {
+  const MotionResult m = classifier_->classifyMotion(Vec3(0.0, 1.35, 0.75), Vec3(2.9, 1.35, 0.75));
+  EXPECT_EQ(m.state, StateClass::kOccupied);
+  EXPECT_GT(m.failure_point.x(), 2.7 - 1e-9);
+  EXPECT_LE(m.last_valid.x(), 2.7);
+  EXPECT_LT(m.last_valid_fraction, m.fraction);
+  const MotionResult u = classifier_->classifyMotion(Vec3(0.0, 1.35, 0.75), Vec3(0.0, 8.0, 0.75));
+  EXPECT_EQ(u.state, StateClass::kOccupied);  // the platform comes before unknown space
+  const MotionResult f = classifier_->classifyMotion(Vec3(0.0, 0.0, 0.75), Vec3(2.0, 2.0, 0.75));
+  EXPECT_EQ(f.state, StateClass::kFree);
+  EXPECT_DOUBLE_EQ(f.fraction, 1.0);
+}
+
+TEST_F(ClassifierTest, ConcurrentQueriesAgree) {
+  std::vector<StateClass> a(2000), b(2000);
+  const auto run = [&](std::vector<StateClass>& out) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i] = at(-3.0 + 9.0 * (i % 50) / 50.0, -3.0 + 9.0 * (i / 50) / 40.0);
+    }
+  };
+  std::thread t1(run, std::ref(a)), t2(run, std::ref(b));
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(ClassifierTest, RejectsBadMotionStep) {
+  EXPECT_THROW(classifier_->setMotionStep(0.0), ConfigError);
+  EXPECT_THROW(classifier_->setMotionStep(std::nan("")), ConfigError);
+}
+
+// Exact cylinder versus voxel test over the known occupied cells, the reference for FCL.
+bool referenceCollides(const OccupancyMap& map, const RobotConfig& robot, const Vec3& c) {
+  const double res = map.resolution(), half = 0.5 * res;
+  const double z0 = c.z() - 0.5 * robot.body_height, z1 = c.z() + 0.5 * robot.body_height;
+  for (double x = std::floor((c.x() - robot.radius) / res) * res + half; x < c.x() + robot.radius + res; x += res) {
+    for (double y = std::floor((c.y() - robot.radius) / res) * res + half; y < c.y() + robot.radius + res; y += res) {
+      for (double z = std::floor(z0 / res) * res + half; z < z1 + res; z += res) {
+        if (map.cellState(Vec3(x, y, z)) != CellState::kOccupied) continue;
+        if (z + half <= z0 || z - half >= z1) continue;
+        const double dx = std::max(0.0, std::abs(c.x() - x) - half);
+        const double dy = std::max(0.0, std::abs(c.y() - y) - half);
+        if (dx * dx + dy * dy < robot.radius * robot.radius) return true;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(RobotCollisionTest, FclAgreesWithOctomapAtCellBoundaries) {
+  OccupancyMap map{MapConfig()};
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cell(-10, 10);
+  std::vector<Vec3> occupied;
+  for (int i = 0; i < 60; ++i) occupied.emplace_back(0.3 * cell(rng) + 0.15, 0.3 * cell(rng) + 0.15, 0.45);
+  map.setCells(occupied, CellState::kOccupied);
+  const RobotConfig robot;
+  RobotCollision fcl(map.octree(), robot, map.config().occupancy_threshold);
+  std::uniform_real_distribution<double> pos(-3.0, 3.0);
+  std::uniform_int_distribution<int> sign(0, 1);
+  int compared = 0;
+  for (int i = 0; i < 3000; ++i) {
+    // Put the body's edge 1 mm inside or outside a cell boundary along x.
+    const double boundary = 0.3 * cell(rng);
+    const double x = boundary + (sign(rng) ? 1.0 : -1.0) * (robot.radius + (sign(rng) ? 1e-3 : -1e-3));
+    const Vec3 c(x, pos(rng), 0.4);
+    EXPECT_EQ(fcl.collides(c, 0.0), referenceCollides(map, robot, c)) << c.transpose();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3000);
+}
+
+}  // namespace
+}  // namespace gg::map

@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <octomap/OcTree.h>
+
+#include <random>
+
+#include "gg/common/error.h"
+#include "gg/config/world_loader.h"
+#include "gg/map/state_classifier.h"
+#include "gg/sensor/simulated_lidar.h"
+#include "gg/world/known_map.h"
+#include "gg/world/world_builder.h"
+
+namespace gg::sensor {
+namespace {
+
+const std::string kLane = std::string(GG_CONFIGS_DIR) + "/worlds/unit/obstacle_lane.yaml";
+
+// Scans twice from each pose (DSVP's hit probability needs two hits for "occupied") and gives
+// the robot perfect knowledge of the floor (z < 0), which a ground robot's terrain map provides.
+void observe(const world::GroundTruth& truth, const std::vector<Vec3>& poses, map::OccupancyMap& m) {
+  SimulatedLidar lidar(truth.grid(), LidarConfig());
+  Scan scan;
+  for (const Vec3& p : poses) {
+    for (int i = 0; i < 2; ++i) {
+      lidar.scan(p, 0.0, scan);
+      m.insertScan(scan.points, scan.origin);
+    }
+  }
+  Aabb floor = truth.bounds();
+  floor.max.z() = 0.0;
+  world::observeGroundTruth(truth, floor, m);
+}
+
+TEST(LidarConfigTest, DefaultsAreVlp16AndBadValuesAreRejected) {
+  LidarConfig c;
+  EXPECT_EQ(c.num_beams, 16);
+  EXPECT_EQ(c.horizontal_samples, 360);
+  EXPECT_DOUBLE_EQ(c.max_range, 15.0);
+  c.max_range = -1.0;
+  EXPECT_THROW(c.validate(), ConfigError);
+  c = LidarConfig();
+  c.vertical_min_deg = std::nan("");
+  EXPECT_THROW(c.validate(), ConfigError);
+}
+
+TEST(LidarTest, DdaAgreesWithOctomapCastRay) {
+  const world::GroundTruth truth = world::buildWorld(config::loadWorldSpec(kLane));
+  const auto tree = truth.toOctree();
+  SimulatedLidar lidar(truth.grid(), LidarConfig());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int agree = 0, total = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 o(2.0 + 20.0 * (u(rng) + 1.0) / 2.0, 2.5 * u(rng), 0.75);
+    const Vec3 d = Vec3(u(rng), u(rng), 0.3 * u(rng)).normalized();
+    const double t = lidar.castRay(o, d);
+    octomap::point3d end;
+    const bool hit = tree->castRay(octomap::point3d(o.x(), o.y(), o.z()),
+                                   octomap::point3d(d.x(), d.y(), d.z()), end, true, 15.0);
+    ++total;
+    if (!hit || t < 0.0) {
+      agree += (hit == (t >= 0.0)) ? 1 : 0;
+      continue;
+    }
+    const Vec3 p = o + (t + 1e-4) * d;
+    agree += tree->coordToKey(p.x(), p.y(), p.z()) == tree->coordToKey(end) ? 1 : 0;
+  }
+  // Rays through a cell corner may pick either neighbour; anything else is a bug.
+  EXPECT_GE(agree, total - 4) << agree << " of " << total;
+}
+
+TEST(LidarTest, ScanIsDeterministicAndMissesLieBeyondMaxRange) {
+  const world::GroundTruth truth = world::buildWorld(config::loadWorldSpec(kLane));
+  SimulatedLidar lidar(truth.grid(), LidarConfig());
+  Scan a, b;
+  lidar.scan(Vec3(2.0, 0.0, 0.75), 0.3, a);
+  lidar.scan(Vec3(2.0, 0.0, 0.75), 0.3, b);
+  ASSERT_EQ(a.points.size(), 16u * 360u);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_GT(a.hits, 0u);
+  EXPECT_LT(a.hits, a.points.size());  // the upward beams leave the lane (no ceiling)
+  for (const Vec3& p : a.points) EXPECT_LE((p - a.origin).norm(), lidar.missDistance() + 1e-9);
+}
+
+TEST(LidarTest, RailingIsSeenThroughButNotPassable) {
+  const world::GroundTruth truth = world::buildWorld(config::loadWorldSpec(kLane));
+  map::OccupancyMap m{map::MapConfig()};
+  observe(truth, {Vec3(2.0, 0.5, 0.75), Vec3(3.0, -0.5, 0.75)}, m);
+  // Behind the railing, at the sensor's height, space is observed.
+  EXPECT_EQ(m.cellState(Vec3(7.0, 0.45, 0.75)), CellState::kFree);
+  EXPECT_EQ(m.cellState(Vec3(8.5, -0.45, 0.75)), CellState::kFree);
+  // The rails themselves are seen as obstacles.
+  EXPECT_EQ(m.cellState(Vec3(5.0, 0.45, 0.35)), CellState::kOccupied);
+  map::StateClassifier classifier(m, map::RobotConfig());
+  const map::MotionResult through =
+      classifier.classifyMotion(Vec3(2.0, 0.45, 0.75), Vec3(7.0, 0.45, 0.75));
+  EXPECT_EQ(through.state, map::StateClass::kOccupied);
+  EXPECT_NEAR(through.failure_point.x(), 4.96 - 0.3, 0.35);
+}
+
+TEST(LidarTest, ShrubBlocksTheRobotNotTheSensor) {
+  world::WorldSpec spec = config::loadWorldSpec(kLane);
+  spec.railings.clear();
+  const world::GroundTruth truth = world::buildWorld(spec);
+  map::OccupancyMap m{map::MapConfig()};
+  observe(truth, {Vec3(7.0, 0.0, 0.75), Vec3(8.0, 1.5, 0.75)}, m);
+  EXPECT_EQ(m.cellState(Vec3(12.0, 0.0, 0.75)), CellState::kFree);  // seen over the shrubs
+  map::StateClassifier classifier(m, map::RobotConfig());
+  const map::MotionResult m1 = classifier.classifyMotion(Vec3(7.0, 0.0, 0.75), Vec3(12.0, 0.0, 0.75));
+  EXPECT_EQ(m1.state, map::StateClass::kOccupied);
+  EXPECT_LT(m1.failure_point.x(), 10.0);
+}
+
+TEST(LidarTest, UnobservedSpaceIsUnknownToTheClassifier) {
+  const world::GroundTruth truth = world::buildWorld(config::loadWorldSpec(kLane));
+  map::OccupancyMap m{map::MapConfig()};
+  SimulatedLidar lidar(truth.grid(), LidarConfig());
+  Scan scan;
+  lidar.scan(Vec3(1.0, 0.0, 0.75), 0.0, scan);
+  m.insertScan(scan.points, scan.origin);
+  map::StateClassifier classifier(m, map::RobotConfig());
+  // The floor just beside the robot is in the LiDAR's blind ring and never observed.
+  EXPECT_EQ(classifier.classify(Vec3(2.0, 0.0, 0.75)).state, map::StateClass::kUnknown);
+}
+
+}  // namespace
+}  // namespace gg::sensor
