@@ -1,1 +1,13 @@
 find_package(benchmark REQUIRED)
+
+add_executable(bench_foundation bench_foundation.cpp)
+target_link_libraries(bench_foundation PRIVATE gg::config gg::sensor benchmark::benchmark)
+target_compile_definitions(bench_foundation PRIVATE GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+gg_set_target_properties(bench_foundation)
+
+# A smoke run keeps the benchmarks compiling and running; it measures nothing.
+if(GG_BUILD_TESTS)
+  add_test(NAME bench_foundation_smoke
+           COMMAND bench_foundation --benchmark_min_time=0.01 --benchmark_filter=ClassifyState)
+  set_tests_properties(bench_foundation_smoke PROPERTIES LABELS smoke TIMEOUT 300)
+endif()

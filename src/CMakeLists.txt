@@ -30,9 +30,9 @@ gg_add_library(sensor
   PUBLIC_DEPS gg::world)
 
 gg_add_library(io
-  SOURCES io/png_writer.cpp
+  SOURCES io/png_writer.cpp io/top_view.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
-  PUBLIC_DEPS gg::common)
+  PUBLIC_DEPS gg::common gg::world)
 
 # config is the only module that includes yaml-cpp.
 gg_add_library(config
@@ -40,3 +40,10 @@ gg_add_library(config
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::world gg::sensor
   PRIVATE_DEPS yaml-cpp)
+
+if(GG_BUILD_TOOLS)
+  add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp)
+  target_link_libraries(graphgain PRIVATE gg::config gg::io gg::sensor CLI11::CLI11)
+  gg_set_target_properties(graphgain)
+  install(TARGETS graphgain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,33 @@
+#ifndef GG_TOOLS_COMMANDS_H_
+#define GG_TOOLS_COMMANDS_H_
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+#include "gg/config/world_loader.h"
+
+namespace gg::tools {
+
+/// A subcommand's body; it returns the process exit code.
+using Command = std::function<int()>;
+
+/// Options shared by the commands that load a world.
+struct WorldOptions {
+  std::string config;
+  std::string start;  // "x,y" or "x,y,yaw"
+  double probe_z = 0.0;
+  double mesh_resolution = 0.1;
+  void add(CLI::App& app);
+  config::WorldOverrides overrides(const CLI::App& app) const;
+};
+
+/// `graphgain world`: voxelize a world, write ground_truth.bt and top_view.png, print facts.
+Command addWorldCommand(CLI::App& app);
+/// `graphgain scan`: simulate LiDAR scans at the start pose into the robot's map.
+Command addScanCommand(CLI::App& app);
+
+}  // namespace gg::tools
+
+#endif  // GG_TOOLS_COMMANDS_H_

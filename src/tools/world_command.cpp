@@ -1,0 +1,91 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "gg/common/error.h"
+#include "gg/io/top_view.h"
+#include "gg/world/reachability.h"
+
+namespace gg::tools {
+
+void WorldOptions::add(CLI::App& app) {
+  app.add_option("--config", config, "World: YAML, or .bt/.ot/.stl/.obj/.ply with --start")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--start", start, "Start pose 'x,y[,yaw]' (overrides the world's)");
+  app.add_option("--probe-z", probe_z, "Height at or above the start's floor and below anything "
+                                       "above it, for worlds from files (default 0.75)");
+  app.add_option("--mesh-resolution", mesh_resolution, "Voxel size for mesh files (m)")
+      ->check(CLI::PositiveNumber);
+}
+
+config::WorldOverrides WorldOptions::overrides(const CLI::App& app) const {
+  config::WorldOverrides o;
+  if (!start.empty()) {
+    std::vector<double> v;
+    std::stringstream ss(start);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      try {
+        std::size_t used = 0;
+        v.push_back(std::stod(item, &used));
+        if (used != item.size()) throw std::invalid_argument(item);
+      } catch (const std::exception&) {
+        throw ConfigError("--start '" + start + "': expected numbers 'x,y' or 'x,y,yaw'");
+      }
+    }
+    if (v.size() < 2 || v.size() > 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) ||
+        (v.size() == 3 && !std::isfinite(v[2]))) {
+      throw ConfigError("--start '" + start + "': expected finite numbers 'x,y' or 'x,y,yaw'");
+    }
+    o.start = Pose2{v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+  }
+  if (app.count("--probe-z") > 0) o.start_probe_z = probe_z;
+  if (app.count("--mesh-resolution") > 0) o.mesh_resolution = mesh_resolution;
+  return o;
+}
+
+Command addWorldCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "world", "Voxelize a world: writes ground_truth.bt and top_view.png, prints its facts");
+  auto opts = std::make_shared<WorldOptions>();
+  auto out = std::make_shared<std::string>();
+  opts->add(*cmd);
+  cmd->add_option("--out", *out, "Output folder (created if missing)")->required();
+  return [cmd, opts, out]() {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const world::GroundTruth truth = config::loadWorld(opts->config, opts->overrides(*cmd));
+    const auto t1 = Clock::now();
+    const world::FloorAnalysis floor = world::analyzeFloor(truth, map::RobotConfig());
+    const auto t2 = Clock::now();
+    std::filesystem::create_directories(*out);
+    const std::string bt = (std::filesystem::path(*out) / "ground_truth.bt").string();
+    const std::string png = (std::filesystem::path(*out) / "top_view.png").string();
+    truth.writeOctree(bt);
+    io::writePng(png, io::renderTopView(truth, floor));
+    const auto ms = [](auto a, auto b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    const Aabb b = truth.bounds();
+    const world::Index3& d = truth.grid().dims();
+    std::printf("world:            %s\n", truth.name().c_str());
+    std::printf("bounds (m):       [%.2f, %.2f] x [%.2f, %.2f] x [%.2f, %.2f]\n", b.min.x(),
+                b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z());
+    std::printf("resolution (m):   %.3f (%d x %d x %d cells, %zu occupied, %zu unknown)\n",
+                truth.resolution(), d.x(), d.y(), d.z(), truth.grid().count(CellState::kOccupied),
+                truth.grid().count(CellState::kUnknown));
+    std::printf("start:            x %.2f  y %.2f  yaw %.3f  ground z %.2f\n", truth.start().x,
+                truth.start().y, truth.start().yaw, floor.start_ground_z);
+    std::printf("reachable floor:  %.2f m^2 (%zu cells)\n", floor.reachable_area_m2,
+                floor.reachable_cells);
+    std::printf("time (ms):        load %.0f, flood fill %.0f\n", ms(t0, t1), ms(t1, t2));
+    std::printf("wrote:            %s\n                  %s\n", bt.c_str(), png.c_str());
+    return 0;
+  };
+}
+
+}  // namespace gg::tools
