@@ -3,6 +3,7 @@
 // never benchmark Debug builds.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <memory>
 #include <random>
 
@@ -24,7 +25,11 @@ struct Snapshot {
   Vec3 sensor;
 
   Snapshot() {
-    truth = config::loadWorld(std::string(GG_CONFIGS_DIR) + "/worlds/indoor_corridors.yaml");
+    // GG_BENCH_WORLD selects another world file; the default world is the reference.
+    const char* env = std::getenv("GG_BENCH_WORLD");
+    truth = config::loadWorld(env != nullptr ? std::string(env)
+                                             : std::string(GG_CONFIGS_DIR) +
+                                                   "/worlds/indoor_corridors.yaml");
     floor = world::analyzeFloor(truth, map::RobotConfig());
     map = std::make_unique<map::OccupancyMap>(map::MapConfig());
     sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "gg/common/config_checks.h"
 
@@ -24,13 +25,15 @@ void LidarConfig::validate() const {
   c.nonNegative("min_range", min_range);
   c.require(min_range < max_range, "lidar.min_range must be < max_range");
   c.positive("rate_hz", rate_hz);
+  c.require(threads >= 1 && threads <= 64, "lidar.threads must be in [1, 64]");
   c.throwIfAny();
 }
 
 bool LidarConfig::operator==(const LidarConfig& o) const {
   return num_beams == o.num_beams && vertical_min_deg == o.vertical_min_deg &&
          vertical_max_deg == o.vertical_max_deg && horizontal_samples == o.horizontal_samples &&
-         max_range == o.max_range && min_range == o.min_range && rate_hz == o.rate_hz;
+         max_range == o.max_range && min_range == o.min_range && rate_hz == o.rate_hz &&
+         threads == o.threads;
 }
 
 SimulatedLidar::SimulatedLidar(const world::DenseGrid& grid, const LidarConfig& config)
@@ -107,21 +110,43 @@ double SimulatedLidar::castRay(const Vec3& o, const Vec3& d) const {
 void SimulatedLidar::scan(const Vec3& origin, double yaw, Scan& out) const {
   out.origin = origin;
   out.points.resize(directions_.size());
-  out.hits = 0;
   const double c = std::cos(yaw), s = std::sin(yaw);
-  std::size_t n = 0;
-  for (const Vec3& dir : directions_) {
-    const Vec3 d(c * dir.x() - s * dir.y(), s * dir.x() + c * dir.y(), dir.z());
-    const double t = castRay(origin, d);
-    if (t >= 0.0 && t < config_.min_range) continue;  // blind zone: no return at all
-    if (t >= 0.0) {
-      out.points[n++] = origin + (t + kInsideNudge) * d;
-      ++out.hits;
-    } else {
-      out.points[n++] = origin + miss_distance_ * d;
+  // Each ray writes its own slot, so the rays split over threads without sharing anything;
+  // blind-zone returns are marked NaN and compacted afterwards in ray order (deterministic).
+  const auto cast = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3& dir = directions_[i];
+      const Vec3 d(c * dir.x() - s * dir.y(), s * dir.x() + c * dir.y(), dir.z());
+      const double t = castRay(origin, d);
+      if (t >= 0.0 && t < config_.min_range) {
+        out.points[i] = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      } else {
+        out.points[i] = origin + (t >= 0.0 ? t + kInsideNudge : miss_distance_) * d;
+      }
     }
+  };
+  const std::size_t n = directions_.size();
+  if (config_.threads <= 1 || n < 1024) {
+    cast(0, n);
+  } else {
+    std::vector<std::thread> workers;
+    const std::size_t chunk = (n + config_.threads - 1) / config_.threads;
+    for (int t = 1; t < config_.threads; ++t) {
+      workers.emplace_back(cast, std::min(n, t * chunk), std::min(n, (t + 1) * chunk));
+    }
+    cast(0, std::min(n, chunk));
+    for (std::thread& w : workers) w.join();
   }
-  out.points.resize(n);
+  std::size_t kept = 0;
+  out.hits = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = out.points[i];
+    if (std::isnan(p.x())) continue;
+    // Hits lie within max range plus the nudge; misses at miss_distance_.
+    if ((p - origin).norm() < config_.max_range + 1e-3) ++out.hits;
+    out.points[kept++] = p;
+  }
+  out.points.resize(kept);
 }
 
 }  // namespace gg::sensor

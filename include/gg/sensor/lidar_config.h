@@ -13,6 +13,7 @@ struct LidarConfig {
   double max_range = 15.0;           ///< Farther returns are misses (m).
   double min_range = 0.1;            ///< Returns closer than this are dropped (blind zone, m).
   double rate_hz = 5.0;              ///< Scans per second of simulated time.
+  int threads = 2;                   ///< Threads that cast the rays of one scan.
 
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;
