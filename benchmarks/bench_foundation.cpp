@@ -1,11 +1,11 @@
 // Benchmarks of the foundation: state and motion classification on a map snapshot, and one
 // LiDAR scan simulated and inserted on the default world. Build Release (RelWithDebInfo -O2);
 // never benchmark Debug builds.
-#include <benchmark/benchmark.h>
-
 #include <cstdlib>
 #include <memory>
 #include <random>
+
+#include <benchmark/benchmark.h>
 
 #include "gg/config/world_loader.h"
 #include "gg/map/state_classifier.h"
@@ -27,9 +27,9 @@ struct Snapshot {
   Snapshot() {
     // GG_BENCH_WORLD selects another world file; the default world is the reference.
     const char* env = std::getenv("GG_BENCH_WORLD");
-    truth = config::loadWorld(env != nullptr ? std::string(env)
-                                             : std::string(GG_CONFIGS_DIR) +
-                                                   "/worlds/indoor_corridors.yaml");
+    truth = config::loadWorld(env != nullptr
+                                  ? std::string(env)
+                                  : std::string(GG_CONFIGS_DIR) + "/worlds/indoor_corridors.yaml");
     floor = world::analyzeFloor(truth, map::RobotConfig());
     map = std::make_unique<map::OccupancyMap>(map::MapConfig());
     sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());

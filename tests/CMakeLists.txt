@@ -21,3 +21,28 @@ gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer
             DEPS gg::world gg::config gg_octomap)
 gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp DEPS gg::io)
 gg_add_test(test_gg_sensor SOURCES sensor/test_lidar.cpp DEPS gg::sensor gg::config gg_octomap)
+
+# The command-line tool on every built-in world, and its refusal of bad input (non-zero exit).
+if(GG_BUILD_TOOLS)
+  file(GLOB_RECURSE GG_BUILTIN_WORLDS RELATIVE "${PROJECT_SOURCE_DIR}/configs/worlds"
+       "${PROJECT_SOURCE_DIR}/configs/worlds/*.yaml")
+  foreach(world ${GG_BUILTIN_WORLDS})
+    string(REPLACE "/" "_" name "${world}")
+    add_test(NAME cli_world_${name}
+             COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/worlds/${world}"
+                     --out "${CMAKE_CURRENT_BINARY_DIR}/cli/${name}")
+    set_tests_properties(cli_world_${name} PROPERTIES LABELS cli TIMEOUT 300)
+  endforeach()
+  foreach(bad bad_world_unknown_key bad_world_start_in_wall)
+    add_test(NAME cli_rejects_${bad}
+             COMMAND graphgain world --config "${CMAKE_CURRENT_SOURCE_DIR}/data/${bad}.yaml"
+                     --out "${CMAKE_CURRENT_BINARY_DIR}/cli/${bad}")
+    set_tests_properties(cli_rejects_${bad} PROPERTIES LABELS cli WILL_FAIL TRUE)
+  endforeach()
+  if(EXISTS "${GG_SHARED_DATA_DIR}/geb079.bt")
+    add_test(NAME cli_world_geb079
+             COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/real_maps/geb079.yaml"
+                     --probe-z 0.65 --out "${CMAKE_CURRENT_BINARY_DIR}/cli/geb079")
+    set_tests_properties(cli_world_geb079 PROPERTIES LABELS cli TIMEOUT 300)
+  endif()
+endif()

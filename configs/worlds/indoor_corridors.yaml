@@ -10,26 +10,43 @@
 # its centre from the wall's `from` point, and the comment after each wall gives the door
 # centres in world coordinates. Clear widths below are between wall faces.
 #
-# Layout (x east, y north; the building's inner faces are x 0.1..129.9, y 0.1..99.9):
+# Layout (x east, y north; not to scale; the building's inner faces are x 0.1..129.9,
+# y 0.1..99.9). d = door, "=" between two rooms = a door connecting them, S = start,
+# (core) = closed core, [stage], [dock] = 0.4 m platforms, (pit) = ditch:
 #
-#   y=100 +--------------------------------------------------------------------+
-#         | N1 | N2 | N3 | N4 | N5 = N6 | N7 |   north strip: 7 rooms   (= door between rooms)
-#    y=88 +-----------------------------H3 corridor----------------------------+
-#    y=85 | [A3: 2 rooms on H2]|  |[B3: room joins V1,H3]|  |[C3: 2 rooms on H3]|  |
-#  y=63.2 +--------------------------H2 corridor-------------------------------+
-#    y=60 |W| [A2: 2 rooms on W, |V| [B2: RAILING HALL, |V| [C2: 3 offices    |E|
-#         | |  1 through-room]   |1|  doors south only] |2|  on H1]          | |
-#    y=34 +============================H1 main corridor (3.8 m)================+
-#    y=30 | | [A1: 3 offices on  | | [B1: 2 workshops on | | [C1: 2 rooms on V2,| |
-#         | |  H1]               | |  H1, store on S]   | |  lab on E and S]   | |
-#   y=3.2 +--------------------------south corridor------------------------------+
-#     y=0 +--------------------------------------------------------------------+
-#        x=0 3                 40 43.6                84 86.8              126.8 130
+#   y=100 +-----------------------------------------------------------------+
+#         |  N1    |  N2    |  N3     |  N4    =  N5    |  N6      |  N7    |
+#    y=88 +----d--------d--------d--------d---------d---------d---------d---+
+#         |                   H3 corridor (2.8 m)                           |
+#    y=85 |  +--------------+  +--d---------------+  +----d---------d----+  |
+#         |  |    (core)    |  |B3a |   (core)    |  | C3a     | C3b     |  |
+#         |  |--------------|  d    |             |  |---------+---------|  |
+#         |  | A3a  |  A3b  |  |    |             |  |      (core)       |  |
+#  y=63.2 |  +---d------d---+  +------------------+  +-------------------+  |
+#         |                   H2 corridor (3.0 m)                           |
+#    y=60 |  +------------d-+  +------------------+  +-------------------+  |
+#         |  d A2b |core|A2c|  |back part [stage] |  |      (core)       |  |
+#         |  |-----|    |   |  |=====railing====  |  |                   |  |
+#         |  d A2a |    |   d  d front  :  part   d  |-------------------|  |
+#         |  |     |    |   |  |        :         |  | C2a | C2b  | C2c  |  |
+#    y=34 |  +--------------+  +---d--------d-----+  +--d-----d------d---+  |
+#         |         S         H1 main corridor (3.8 m)                      |
+#    y=30 |  +-d----d----d--+  +---d---------d----+  +-------------------+  |
+#         |  |A1a |A1b |A1c |  | B1a (pit)= B1b   |  d C1b |  (core) |C1c|  |
+#         |  |--------------|  |------------------|  |-----|         |   d  |
+#         |  |    (core)    |  |      (core)      |  d C1a |         |   |  |
+#         |  |              |  |------------------|  |     |         |   |  |
+#         |  |              |  | B1s   [dock]     |  |     |         |   |  |
+#   y=3.2 |  +--------------+  +--d------------d--+  +-----------------d-+  |
+#         |                   south corridor (3.0 m)                        |
+#     y=0 +-----------------------------------------------------------------+
+#        x=0 3             40 43.6               84  86.8            126.8  130
 #
-# Corridors (clear width): west x 0..3 (2.8 m), V1 x 40..43.6 (3.4 m), V2 x 84..86.8 (2.6 m),
-# east x 126.8..130 (3.0 m) run from the south wall to H3; south y 0..3.2 (3.0 m), H1 y 30..34
-# (3.8 m, the main corridor), H2 y 60..63.2 (3.0 m), H3 y 85..88 (2.8 m) run the full width.
-# Together they form a 4 x 3 grid of corridors: nine loops around the nine blocks.
+# Corridors, between wall centre lines (clear width between the wall faces in brackets):
+# north-south: west x 0..3 (2.8 m), V1 x 40..43.6 (3.4 m), V2 x 84..86.8 (2.6 m), east
+# x 126.8..130 (3.0 m), each from the south wall to H3; east-west: south y 0..3.2 (3.0 m),
+# H1 y 30..34 (3.8 m, the main corridor), H2 y 60..63.2 (3.0 m), H3 y 85..88 (2.8 m), each the
+# full width. The 4 x 4 corridors form nine loops, one around each of the nine blocks.
 #
 # Blocks: each block (A1..C3) is closed by four walls; its rooms lie along one or two of its
 # sides with doors onto the corridors, and the rest of the block is a closed core (no door: never

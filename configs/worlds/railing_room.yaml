@@ -3,12 +3,13 @@
 # A closed 20 m x 20 m room (wall inner faces at x, y = 0 and 20; the wall centre lines are
 # 0.1 m outside). A railing runs west to east along y = 12 from the west wall to x = 18.4, so it
 # cuts the room into a front part (y < 12, where the robot starts) and a back part (y > 12).
-# The railing has rails at 0.35 m and 1.0 m: the LiDAR at 0.75 m looks between the rails and sees
-# the whole back part from the start, but the robot's body (0.2 m to 0.6 m above the ground)
-# cannot pass the lower rail. The back part is reachable only around the railing's east end,
-# through the 1.56 m gap between the end post (edge at x = 18.44) and the east wall (x = 20).
-# A planner that trusts "seen free space behind the railing" as reachable tries to drive through
-# the railing; one that plans on reachable space drives around its end.
+# The railing has rails at 0.35 m and 1.0 m: the LiDAR at 0.75 m looks between the rails and
+# sees most of the back part from the start (within the LiDAR's 15 m range), but the robot's
+# body (0.2 m to 0.6 m above the ground) cannot pass the lower rail. The back part is reachable
+# only around the railing's east end, through the 1.56 m gap between the end post (edge at
+# x = 18.44) and the east wall (x = 20). A planner that takes "seen free space behind the
+# railing" for reachable tries to drive through the railing; one that plans on reachable space
+# drives around its end.
 #
 #        y=20 +----------------------------------------+
 #             |  back part: seen through the railing,  |
@@ -27,8 +28,9 @@
 name: railing_room
 resolution: 0.1
 bounds: {min: [-1.0, -1.0, -0.5], max: [21.0, 21.0, 3.0]}
-# Start in the front part, 4 m from the south and west walls, facing the railing (yaw = pi/2).
-start: {x: 4.0, y: 4.0, yaw: 1.5707963}
+# Start in the front part, 6 m south of the railing and 4 m from the west wall, facing the
+# railing (yaw = pi/2): the back wall is 14 m away, within the LiDAR range.
+start: {x: 4.0, y: 6.0, yaw: 1.5707963}
 floor: {height: 0.0, thickness: 0.2}
 walls:
   # Outer walls, 0.2 m thick, 2.5 m high: centre lines 0.1 m outside the inner faces; each wall

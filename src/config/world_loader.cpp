@@ -1,17 +1,17 @@
 #include "gg/config/world_loader.h"
 
-#include <octomap/AbstractOcTree.h>
-#include <octomap/OcTree.h>
-
 #include <filesystem>
 #include <fstream>
 #include <memory>
+
+#include "yaml_reader.h"
+#include <octomap/AbstractOcTree.h>
+#include <octomap/OcTree.h>
 
 #include "gg/common/error.h"
 #include "gg/map/occupancy_map.h"
 #include "gg/world/mesh_voxelizer.h"
 #include "gg/world/world_builder.h"
-#include "yaml_reader.h"
 
 namespace gg::config {
 namespace {
@@ -152,9 +152,11 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
     YamlMap s = top.map("source");
     const std::string file = s.string("file", "");
     if (file.empty()) s.fail("file", "is required");
-    spec.source_file = fs::path(file).is_absolute() ? file : (fs::path(path).parent_path() / file).string();
+    spec.source_file =
+        fs::path(file).is_absolute() ? file : (fs::path(path).parent_path() / file).string();
     const std::string unknown = s.string("unknown", "occupied");
-    if (unknown != "occupied" && unknown != "free") s.fail("unknown", "expected 'occupied' or 'free'");
+    if (unknown != "occupied" && unknown != "free")
+      s.fail("unknown", "expected 'occupied' or 'free'");
     spec.source_unknown_is_occupied = unknown == "occupied";
     const std::string fill = s.string("fill", "surface");
     if (fill != "surface" && fill != "solid") s.fail("fill", "expected 'surface' or 'solid'");
@@ -185,9 +187,8 @@ world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& o) {
     if (o.start) spec.start = *o.start;
     if (spec.source_file.empty()) return world::buildWorld(spec);
     const double probe = o.start_probe_z.value_or(spec.floor_height + 0.75);
-    return fromFile(spec.source_file, spec.name, spec.source_unknown_is_occupied,
-                    spec.source_solid, o.mesh_resolution.value_or(spec.resolution), spec.start,
-                    probe);
+    return fromFile(spec.source_file, spec.name, spec.source_unknown_is_occupied, spec.source_solid,
+                    o.mesh_resolution.value_or(spec.resolution), spec.start, probe);
   }
   if (!o.start) {
     throw ConfigError(path + ": an octree or mesh file carries no start pose; pass one (--start)");

@@ -43,7 +43,8 @@ YAML::Node YamlMap::get(const std::string& key) {
 double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) fail(key, "expected a number");
   double v = 0.0;
-  if (!YAML::convert<double>::decode(n, v)) fail(key, "expected a number, got '" + n.Scalar() + "'");
+  if (!YAML::convert<double>::decode(n, v))
+    fail(key, "expected a number, got '" + n.Scalar() + "'");
   if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + n.Scalar() + "'");
   return v;
 }
@@ -108,7 +109,8 @@ void YamlMap::forEach(const std::string& key, const std::function<void(YamlMap&)
   if (!n) return;
   if (!n.IsSequence()) fail(key, "expected a list");
   for (std::size_t i = 0; i < n.size(); ++i) {
-    YamlMap m(n[i], file_, (path_.empty() ? key : path_ + "." + key) + "[" + std::to_string(i) + "]");
+    YamlMap m(n[i], file_,
+              (path_.empty() ? key : path_ + "." + key) + "[" + std::to_string(i) + "]");
     f(m);
     m.finish();
   }

@@ -1,12 +1,12 @@
 #ifndef GG_SRC_CONFIG_YAML_READER_H_
 #define GG_SRC_CONFIG_YAML_READER_H_
 
-#include <yaml-cpp/yaml.h>
-
 #include <functional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "gg/common/types.h"
 

@@ -1,9 +1,9 @@
 #include "gg/map/occupancy_map.h"
 
-#include <octomap/AbstractOcTree.h>
-
 #include <algorithm>
 #include <fstream>
+
+#include <octomap/AbstractOcTree.h>
 
 #include "gg/common/error.h"
 

@@ -1,13 +1,13 @@
 #include "gg/map/robot_collision.h"
 
+#include <cmath>
+#include <limits>
+
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
-
-#include <cmath>
-#include <limits>
 
 namespace gg::map {
 

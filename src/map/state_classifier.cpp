@@ -117,8 +117,7 @@ bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
   return true;
 }
 
-StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z,
-                                        double yaw) const {
+StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z, double yaw) const {
   StateResult out;
   out.ground_z = ref_ground_z;
   out.position = Vec3(x, y, ref_ground_z + robot_.sensor_height);

@@ -20,7 +20,8 @@ void LidarConfig::validate() const {
   c.require(horizontal_samples >= 1, "lidar.horizontal_samples must be >= 1");
   c.inRange("vertical_min_deg", vertical_min_deg, -90.0, 90.0);
   c.inRange("vertical_max_deg", vertical_max_deg, -90.0, 90.0);
-  c.require(vertical_min_deg <= vertical_max_deg, "lidar.vertical_min_deg must be <= vertical_max_deg");
+  c.require(vertical_min_deg <= vertical_max_deg,
+            "lidar.vertical_min_deg must be <= vertical_max_deg");
   c.positive("max_range", max_range);
   c.nonNegative("min_range", min_range);
   c.require(min_range < max_range, "lidar.min_range must be < max_range");
@@ -42,10 +43,11 @@ SimulatedLidar::SimulatedLidar(const world::DenseGrid& grid, const LidarConfig& 
   miss_distance_ = config_.max_range * 1.01 + 1.0;
   directions_.reserve(static_cast<std::size_t>(config_.num_beams) * config_.horizontal_samples);
   for (int b = 0; b < config_.num_beams; ++b) {
-    const double el = config_.num_beams == 1
-                          ? config_.vertical_min_deg
-                          : config_.vertical_min_deg + (config_.vertical_max_deg - config_.vertical_min_deg) *
-                                                           b / (config_.num_beams - 1);
+    const double el =
+        config_.num_beams == 1
+            ? config_.vertical_min_deg
+            : config_.vertical_min_deg + (config_.vertical_max_deg - config_.vertical_min_deg) * b /
+                                             (config_.num_beams - 1);
     for (int h = 0; h < config_.horizontal_samples; ++h) {
       const double az = 2.0 * M_PI * h / config_.horizontal_samples;
       const double ce = std::cos(el * kDegToRad);
@@ -98,7 +100,8 @@ double SimulatedLidar::castRay(const Vec3& o, const Vec3& d) const {
   for (;;) {
     if (t_entry > config_.max_range) return -1.0;
     if (cells[idx] != static_cast<std::uint8_t>(CellState::kFree)) return t_entry;
-    const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    const int a =
+        t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     cell[a] += step[a];
     if (cell[a] < 0 || cell[a] >= dims[a]) return -1.0;
     idx += step[a] * stride[a];

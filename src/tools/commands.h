@@ -1,10 +1,10 @@
 #ifndef GG_TOOLS_COMMANDS_H_
 #define GG_TOOLS_COMMANDS_H_
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "gg/config/world_loader.h"
 

@@ -1,11 +1,11 @@
 // graphgain: the command-line front end (world, scan; explore and bench come with later issues).
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <map>
 
 #include "commands.h"
+#include <CLI/CLI.hpp>
+
 #include "gg/common/error.h"
 
 int main(int argc, char** argv) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.h"
+
 #include "gg/common/error.h"
 #include "gg/map/occupancy_map.h"
 #include "gg/map/state_classifier.h"
@@ -60,8 +61,8 @@ Command addScanCommand(CLI::App& app) {
     std::printf("scans:            %d x %zu rays from (%.2f, %.2f, %.2f)\n", *scans,
                 scan.points.size(), sensor.x(), sensor.y(), sensor.z());
     std::printf("scan+insert (ms): median %.2f, max %.2f\n", ms[ms.size() / 2], ms.back());
-    std::printf("known in window:  free %.1f m^3, occupied %.1f m^3 (30 x 30 x 4 m box)\n",
-                v.free, v.occupied);
+    std::printf("known in window:  free %.1f m^3, occupied %.1f m^3 (30 x 30 x 4 m box)\n", v.free,
+                v.occupied);
     std::printf("states (0.5 m grid, 20 x 20 m): free %d, occupied %d, unknown %d\n", counts[0],
                 counts[1], counts[2]);
     std::printf("wrote:            %s\n", path.c_str());

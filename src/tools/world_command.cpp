@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.h"
+
 #include "gg/common/error.h"
 #include "gg/io/top_view.h"
 #include "gg/world/reachability.h"
@@ -16,8 +17,9 @@ void WorldOptions::add(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--start", start, "Start pose 'x,y[,yaw]' (overrides the world's)");
-  app.add_option("--probe-z", probe_z, "Height at or above the start's floor and below anything "
-                                       "above it, for worlds from files (default 0.75)");
+  app.add_option("--probe-z", probe_z,
+                 "Height at or above the start's floor and below anything "
+                 "above it, for worlds from files (default 0.75)");
   app.add_option("--mesh-resolution", mesh_resolution, "Voxel size for mesh files (m)")
       ->check(CLI::PositiveNumber);
 }

@@ -1,17 +1,19 @@
 #include "gg/world/ground_truth.h"
 
-#include <octomap/OcTree.h>
-
 #include <cstdio>
 #include <fstream>
+
+#include <octomap/OcTree.h>
 
 #include "gg/common/error.h"
 
 namespace gg::world {
 
-GroundTruth::GroundTruth(std::string name, DenseGrid grid, const Pose2& start,
-                         double start_probe_z)
-    : name_(std::move(name)), grid_(std::move(grid)), start_(start), start_probe_z_(start_probe_z) {}
+GroundTruth::GroundTruth(std::string name, DenseGrid grid, const Pose2& start, double start_probe_z)
+    : name_(std::move(name)),
+      grid_(std::move(grid)),
+      start_(start),
+      start_probe_z_(start_probe_z) {}
 
 std::shared_ptr<octomap::OcTree> GroundTruth::toOctree() const {
   auto tree = std::make_shared<octomap::OcTree>(grid_.resolution());

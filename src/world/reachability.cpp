@@ -134,7 +134,7 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
            !obstacle && k <= grid.globalIndex(Vec3(0, 0, z_obst_hi)).z() - grid.origin().z(); ++k) {
         obstacle = solid(grid.atOr(Index3(i, j, k), CellState::kFree));
       }
-      out.columns[out.index(i, j)] = obstacle      ? FloorAnalysis::Column::kObstacle
+      out.columns[out.index(i, j)] = obstacle        ? FloorAnalysis::Column::kObstacle
                                      : std::isnan(g) ? FloorAnalysis::Column::kNoFloor
                                                      : FloorAnalysis::Column::kFloor;
     }

@@ -84,7 +84,8 @@ class Rasterizer {
     forCells(center - e, center + e, base, base + height, [&](const Index3& l, const Vec3& c) {
       // The widest part of a tapering solid within the cell is at the cell's lower face.
       const double h = std::max(0.0, c.z() - half_ - base);
-      if (overlapsDisc(center, radius_at(h), c.head<2>(), half_)) grid_.set(l, CellState::kOccupied);
+      if (overlapsDisc(center, radius_at(h), c.head<2>(), half_))
+        grid_.set(l, CellState::kOccupied);
     });
   }
 
@@ -113,7 +114,8 @@ GroundTruth buildWorld(const WorldSpec& spec) {
     r.fillRect(box2(d.min, d.max), f - d.depth - spec.floor_thickness, f - d.depth,
                CellState::kOccupied);
   }
-  for (const StepSpec& s : spec.steps) r.fillRect(box2(s.min, s.max), f, f + s.height, CellState::kOccupied);
+  for (const StepSpec& s : spec.steps)
+    r.fillRect(box2(s.min, s.max), f, f + s.height, CellState::kOccupied);
   for (const RampSpec& ramp : spec.ramps) {
     const Rect2 rect = segmentRect(ramp.from, ramp.to, ramp.width, 0.0);
     const double len = 2.0 * rect.half_length;
@@ -121,7 +123,8 @@ GroundTruth buildWorld(const WorldSpec& spec) {
                rect.center + Vec2::Constant(rect.half_length + ramp.width), f, f + ramp.rise,
                [&](const Index3& l, const Vec3& c) {
                  if (!overlaps(rect, c.head<2>(), r.half())) return;
-                 const double t = std::clamp((c.head<2>() - ramp.from).dot(rect.axis) / len, 0.0, 1.0);
+                 const double t =
+                     std::clamp((c.head<2>() - ramp.from).dot(rect.axis) / len, 0.0, 1.0);
                  // A cell is solid when its centre is under the ramp surface.
                  if (c.z() < f + t * ramp.rise) grid.set(l, CellState::kOccupied);
                });
@@ -131,18 +134,24 @@ GroundTruth buildWorld(const WorldSpec& spec) {
     const Vec2 u = (w.to - w.from) / len;
     // The wall is split at its door openings into solid pieces and lintels above the doors.
     std::vector<DoorSpec> doors = w.doors;
-    std::sort(doors.begin(), doors.end(), [](const DoorSpec& a, const DoorSpec& b) { return a.at < b.at; });
+    std::sort(doors.begin(), doors.end(),
+              [](const DoorSpec& a, const DoorSpec& b) { return a.at < b.at; });
     double t = -0.5 * w.thickness;
     for (const DoorSpec& d : doors) {
       const double d0 = d.at - 0.5 * d.width, d1 = d.at + 0.5 * d.width;
-      if (d0 > t) r.fillRect(segmentRect(w.from + t * u, w.from + d0 * u, w.thickness, 0.0), f, f + w.height, CellState::kOccupied);
+      if (d0 > t)
+        r.fillRect(segmentRect(w.from + t * u, w.from + d0 * u, w.thickness, 0.0), f, f + w.height,
+                   CellState::kOccupied);
       if (d.height < w.height) {
-        r.fillRect(segmentRect(w.from + d0 * u, w.from + d1 * u, w.thickness, 0.0), f + d.height, f + w.height, CellState::kOccupied);
+        r.fillRect(segmentRect(w.from + d0 * u, w.from + d1 * u, w.thickness, 0.0), f + d.height,
+                   f + w.height, CellState::kOccupied);
       }
       t = std::max(t, d1);
     }
     const double end = len + 0.5 * w.thickness;
-    if (end > t) r.fillRect(segmentRect(w.from + t * u, w.from + end * u, w.thickness, 0.0), f, f + w.height, CellState::kOccupied);
+    if (end > t)
+      r.fillRect(segmentRect(w.from + t * u, w.from + end * u, w.thickness, 0.0), f, f + w.height,
+                 CellState::kOccupied);
   }
   for (const BoxSpec& b : spec.boxes) {
     r.fillRect(box2(b.min.head<2>(), b.max.head<2>()), b.min.z(), b.max.z(), CellState::kOccupied);
@@ -156,16 +165,19 @@ GroundTruth buildWorld(const WorldSpec& spec) {
     const int gaps = std::max(1, static_cast<int>(std::ceil(len / rail.post_spacing - 1e-9)));
     for (int i = 0; i <= gaps; ++i) {
       const Vec2 p = rail.from + (len * i / gaps) * u;
-      r.fillRect(Rect2{p, u, 0.5 * rail.post_size, 0.5 * rail.post_size}, f, f + rail.height, CellState::kOccupied);
+      r.fillRect(Rect2{p, u, 0.5 * rail.post_size, 0.5 * rail.post_size}, f, f + rail.height,
+                 CellState::kOccupied);
     }
     for (double h : rail.rails) {
       r.fillRect(segmentRect(rail.from, rail.to, rail.rail_thickness, 0.5 * rail.post_size),
-                 f + h - 0.5 * rail.rail_thickness, f + h + 0.5 * rail.rail_thickness, CellState::kOccupied);
+                 f + h - 0.5 * rail.rail_thickness, f + h + 0.5 * rail.rail_thickness,
+                 CellState::kOccupied);
     }
   }
   for (const ShrubSpec& s : spec.shrubs) {
     if (s.kind == ShrubSpec::Kind::kCone) {
-      r.fillRound(s.center, s.radius, f, s.height, [&](double h) { return s.radius * (1.0 - h / s.height); });
+      r.fillRound(s.center, s.radius, f, s.height,
+                  [&](double h) { return s.radius * (1.0 - h / s.height); });
     } else {
       r.fillRound(s.center, s.radius, f, s.height, [&](double h) {
         const double q = std::min(1.0, h / s.height);

@@ -7,7 +7,9 @@
 namespace gg::world {
 namespace {
 
-std::string at(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+std::string at(const char* list, std::size_t i) {
+  return std::string(list) + "[" + std::to_string(i) + "]";
+}
 
 void finite2(ConfigChecker& c, const char* key, const Vec2& v) {
   c.finite((std::string(key) + ".x").c_str(), v.x());

@@ -1,16 +1,15 @@
 // Proves that an installed graphgain works for an OMPL user: a map, the classifier and OMPL's
 // SimpleSetup with graphgain's validity checker.
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <cstdio>
+#include <memory>
+#include <vector>
 
 #include <gg/map/occupancy_map.h>
 #include <gg/map/state_classifier.h>
 #include <gg/planners/map_validity_checker.h>
-
-#include <cstdio>
-#include <memory>
-#include <vector>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 int main() {
   gg::map::OccupancyMap map{gg::map::MapConfig()};

@@ -1,10 +1,10 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include "support/map_builders.h"
+#include <gtest/gtest.h>
 
 #include "gg/common/error.h"
 #include "gg/map/occupancy_map.h"
-#include "support/map_builders.h"
 
 namespace gg::map {
 namespace {

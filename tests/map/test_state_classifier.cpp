@@ -1,12 +1,12 @@
-#include <gtest/gtest.h>
-
 #include <random>
 #include <thread>
+
+#include "support/map_builders.h"
+#include <gtest/gtest.h>
 
 #include "gg/common/error.h"
 #include "gg/map/robot_collision.h"
 #include "gg/map/state_classifier.h"
-#include "support/map_builders.h"
 
 namespace gg::map {
 namespace {
@@ -94,8 +94,10 @@ TEST_F(ClassifierTest, RejectsBadMotionStep) {
 bool referenceCollides(const OccupancyMap& map, const RobotConfig& robot, const Vec3& c) {
   const double res = map.resolution(), half = 0.5 * res;
   const double z0 = c.z() - 0.5 * robot.body_height, z1 = c.z() + 0.5 * robot.body_height;
-  for (double x = std::floor((c.x() - robot.radius) / res) * res + half; x < c.x() + robot.radius + res; x += res) {
-    for (double y = std::floor((c.y() - robot.radius) / res) * res + half; y < c.y() + robot.radius + res; y += res) {
+  for (double x = std::floor((c.x() - robot.radius) / res) * res + half;
+       x < c.x() + robot.radius + res; x += res) {
+    for (double y = std::floor((c.y() - robot.radius) / res) * res + half;
+         y < c.y() + robot.radius + res; y += res) {
       for (double z = std::floor(z0 / res) * res + half; z < z1 + res; z += res) {
         if (map.cellState(Vec3(x, y, z)) != CellState::kOccupied) continue;
         if (z + half <= z0 || z - half >= z1) continue;
@@ -113,7 +115,8 @@ TEST(RobotCollisionTest, FclAgreesWithOctomapAtCellBoundaries) {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> cell(-10, 10);
   std::vector<Vec3> occupied;
-  for (int i = 0; i < 60; ++i) occupied.emplace_back(0.3 * cell(rng) + 0.15, 0.3 * cell(rng) + 0.15, 0.45);
+  for (int i = 0; i < 60; ++i)
+    occupied.emplace_back(0.3 * cell(rng) + 0.15, 0.3 * cell(rng) + 0.15, 0.45);
   map.setCells(occupied, CellState::kOccupied);
   const RobotConfig robot;
   RobotCollision fcl(map.octree(), robot, map.config().occupancy_threshold);
@@ -123,7 +126,8 @@ TEST(RobotCollisionTest, FclAgreesWithOctomapAtCellBoundaries) {
   for (int i = 0; i < 3000; ++i) {
     // Put the body's edge 1 mm inside or outside a cell boundary along x.
     const double boundary = 0.3 * cell(rng);
-    const double x = boundary + (sign(rng) ? 1.0 : -1.0) * (robot.radius + (sign(rng) ? 1e-3 : -1e-3));
+    const double x =
+        boundary + (sign(rng) ? 1.0 : -1.0) * (robot.radius + (sign(rng) ? 1e-3 : -1e-3));
     const Vec3 c(x, pos(rng), 0.4);
     EXPECT_EQ(fcl.collides(c, 0.0), referenceCollides(map, robot, c)) << c.transpose();
     ++compared;

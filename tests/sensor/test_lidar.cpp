@@ -1,8 +1,7 @@
-#include <gtest/gtest.h>
-
-#include <octomap/OcTree.h>
-
 #include <random>
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include "gg/common/error.h"
 #include "gg/config/world_loader.h"
@@ -18,7 +17,8 @@ const std::string kLane = std::string(GG_CONFIGS_DIR) + "/worlds/unit/obstacle_l
 
 // Scans twice from each pose (DSVP's hit probability needs two hits for "occupied") and gives
 // the robot perfect knowledge of the floor (z < 0), which a ground robot's terrain map provides.
-void observe(const world::GroundTruth& truth, const std::vector<Vec3>& poses, map::OccupancyMap& m) {
+void observe(const world::GroundTruth& truth, const std::vector<Vec3>& poses,
+             map::OccupancyMap& m) {
   SimulatedLidar lidar(truth.grid(), LidarConfig());
   Scan scan;
   for (const Vec3& p : poses) {
@@ -107,7 +107,8 @@ TEST(LidarTest, ShrubBlocksTheRobotNotTheSensor) {
   observe(truth, {Vec3(7.0, 0.0, 0.75), Vec3(8.0, 1.5, 0.75)}, m);
   EXPECT_EQ(m.cellState(Vec3(12.0, 0.0, 0.75)), CellState::kFree);  // seen over the shrubs
   map::StateClassifier classifier(m, map::RobotConfig());
-  const map::MotionResult m1 = classifier.classifyMotion(Vec3(7.0, 0.0, 0.75), Vec3(12.0, 0.0, 0.75));
+  const map::MotionResult m1 =
+      classifier.classifyMotion(Vec3(7.0, 0.0, 0.75), Vec3(12.0, 0.0, 0.75));
   EXPECT_EQ(m1.state, map::StateClass::kOccupied);
   EXPECT_LT(m1.failure_point.x(), 10.0);
 }

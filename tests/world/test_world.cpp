@@ -1,10 +1,9 @@
-#include <gtest/gtest.h>
-
-#include <octomap/OcTree.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include "gg/common/error.h"
 #include "gg/config/world_loader.h"
@@ -98,8 +97,9 @@ TEST(WorldBuilderTest, RampIsClimbedAndStepIsNot) {
   const GroundTruth truth = buildWorld(spec);
   const FloorAnalysis floor = analyzeFloor(truth, map::RobotConfig());
   const DenseGrid& g = truth.grid();
-  const auto at = [&](double x, double y) { return floor.index(g.localIndex(Vec3(x, y, 0.5))->x(),
-                                                               g.localIndex(Vec3(x, y, 0.5))->y()); };
+  const auto at = [&](double x, double y) {
+    return floor.index(g.localIndex(Vec3(x, y, 0.5))->x(), g.localIndex(Vec3(x, y, 0.5))->y());
+  };
   EXPECT_EQ(floor.reachable[at(8.0, 2.0)], 0);
   ASSERT_EQ(floor.reachable[at(7.5, 7.0)], 1);
   EXPECT_GT(floor.ground[at(7.5, 7.0)], 0.3);
@@ -127,8 +127,7 @@ TEST(WorldBuilderTest, BadStartPosesAreRejectedWithAMessage) {
 }
 
 TEST(WorldYamlTest, UnknownKeyWrongTypeNegativeAndNanAreNamed) {
-  const std::string base =
-      "bounds: {min: [0, 0, -1], max: [5, 5, 3]}\nstart: {x: 1, y: 1}\n";
+  const std::string base = "bounds: {min: [0, 0, -1], max: [5, 5, 3]}\nstart: {x: 1, y: 1}\n";
   const auto expectError = [&](const std::string& extra, const std::string& needle) {
     const std::string path = writeTemp("bad.yaml", base + extra);
     try {
@@ -165,9 +164,8 @@ TEST(WorldFileTest, OctreeRoundTripKeepsOccupiedCells) {
   truth.writeOctree(path);
   config::WorldOverrides o;
   o.start = truth.start();
-  const std::string yaml = writeTemp("room_from_bt.yaml",
-                                     "start: {x: 5, y: 5}\nsource: {file: " + path +
-                                         ", unknown: free}\n");
+  const std::string yaml = writeTemp(
+      "room_from_bt.yaml", "start: {x: 5, y: 5}\nsource: {file: " + path + ", unknown: free}\n");
   const GroundTruth back = config::loadWorld(yaml);
   EXPECT_EQ(back.grid().count(CellState::kOccupied), truth.grid().count(CellState::kOccupied));
   EXPECT_EQ(analyzeFloor(back, map::RobotConfig()).reachable_cells, 94u * 94u);

@@ -1,12 +1,12 @@
 #ifndef GG_MAP_OCCUPANCY_MAP_H_
 #define GG_MAP_OCCUPANCY_MAP_H_
 
-#include <octomap/OcTree.h>
-
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <octomap/OcTree.h>
 
 #include "gg/common/cell_state.h"
 #include "gg/common/types.h"

@@ -13,14 +13,14 @@ struct RobotConfig {
   enum class Shape { kCylinder, kBox };
 
   Shape shape = Shape::kCylinder;
-  double radius = 0.3;             ///< Cylinder radius (m).
-  double length = 0.6;             ///< Box extent along the heading (m).
-  double width = 0.6;              ///< Box extent across the heading (m).
-  double body_height = 0.4;        ///< Height of the collision body (m).
-  double ground_clearance = 0.2;   ///< Gap between ground and the bottom of the body (m).
-  double sensor_height = 0.75;     ///< Sensor (state) height above the ground (m).
-  double max_step = 0.2;           ///< Largest height change the robot drives over (m).
-  double max_slope_deg = 30.0;     ///< Steepest traversable ground slope (degrees).
+  double radius = 0.3;            ///< Cylinder radius (m).
+  double length = 0.6;            ///< Box extent along the heading (m).
+  double width = 0.6;             ///< Box extent across the heading (m).
+  double body_height = 0.4;       ///< Height of the collision body (m).
+  double ground_clearance = 0.2;  ///< Gap between ground and the bottom of the body (m).
+  double sensor_height = 0.75;    ///< Sensor (state) height above the ground (m).
+  double max_step = 0.2;          ///< Largest height change the robot drives over (m).
+  double max_slope_deg = 30.0;    ///< Steepest traversable ground slope (degrees).
   /// Fraction of the footprint's ground columns that must have observed ground; with less the
   /// footprint is unknown (a frontier). At least one column is always required.
   double min_floor_support = 0.2;

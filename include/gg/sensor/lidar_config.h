@@ -6,14 +6,14 @@ namespace gg::sensor {
 /// Beam pattern of a spinning multi-beam LiDAR; defaults are a Velodyne VLP-16 with DSVP's
 /// 15 m map range and the CMU simulator's 5 Hz.
 struct LidarConfig {
-  int num_beams = 16;                ///< Beams, evenly spread over the vertical field of view.
-  double vertical_min_deg = -15.0;   ///< Lowest beam elevation.
-  double vertical_max_deg = 15.0;    ///< Highest beam elevation.
-  int horizontal_samples = 360;      ///< Azimuth samples per turn.
-  double max_range = 15.0;           ///< Farther returns are misses (m).
-  double min_range = 0.1;            ///< Returns closer than this are dropped (blind zone, m).
-  double rate_hz = 5.0;              ///< Scans per second of simulated time.
-  int threads = 2;                   ///< Threads that cast the rays of one scan.
+  int num_beams = 16;               ///< Beams, evenly spread over the vertical field of view.
+  double vertical_min_deg = -15.0;  ///< Lowest beam elevation.
+  double vertical_max_deg = 15.0;   ///< Highest beam elevation.
+  int horizontal_samples = 360;     ///< Azimuth samples per turn.
+  double max_range = 15.0;          ///< Farther returns are misses (m).
+  double min_range = 0.1;           ///< Returns closer than this are dropped (blind zone, m).
+  double rate_hz = 5.0;             ///< Scans per second of simulated time.
+  int threads = 2;                  ///< Threads that cast the rays of one scan.
 
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;

@@ -17,8 +17,8 @@ struct Scan {
   /// maximum range), so that inserting the scan with max_range carves free space (OctoMap
   /// ignores points it is not given, issue #301).
   std::vector<Vec3> points;
-  std::size_t hits = 0;    ///< Number of hit points (the rest are misses).
-  double stamp_s = 0.0;    ///< Simulated time of the scan (s).
+  std::size_t hits = 0;  ///< Number of hit points (the rest are misses).
+  double stamp_s = 0.0;  ///< Simulated time of the scan (s).
 };
 
 /// Ray-casts a LiDAR beam pattern into a ground-truth grid with a 3-D DDA (Amanatides-Woo).

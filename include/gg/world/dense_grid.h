@@ -1,11 +1,12 @@
 #ifndef GG_WORLD_DENSE_GRID_H_
 #define GG_WORLD_DENSE_GRID_H_
 
-#include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "gg/common/cell_state.h"
 #include "gg/common/types.h"
@@ -56,9 +57,7 @@ class DenseGrid {
   }
   CellState at(const Index3& l) const { return static_cast<CellState>(cells_[linear(l)]); }
   /// State at a local index; cells outside the grid report `outside`.
-  CellState atOr(const Index3& l, CellState outside) const {
-    return inBounds(l) ? at(l) : outside;
-  }
+  CellState atOr(const Index3& l, CellState outside) const { return inBounds(l) ? at(l) : outside; }
   void set(const Index3& l, CellState s) { cells_[linear(l)] = static_cast<std::uint8_t>(s); }
 
   /// Centre of a local cell in world coordinates.

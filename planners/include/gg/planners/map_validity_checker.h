@@ -1,10 +1,10 @@
 #ifndef GG_PLANNERS_MAP_VALIDITY_CHECKER_H_
 #define GG_PLANNERS_MAP_VALIDITY_CHECKER_H_
 
+#include <memory>
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
-
-#include <memory>
 
 #include "gg/common/types.h"
 #include "gg/map/state_classifier.h"
