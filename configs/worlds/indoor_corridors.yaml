@@ -61,7 +61,8 @@
 # west side, where a 0.4 m stage stands; a short third railing divides the south part.
 #
 # Other terrain: a 1 m deep inspection pit (ditch) in workshop B1a, a 0.4 m loading dock (step)
-# in store B1s, planters (shrubs) in the hall, traffic cones in the main corridor H1 and in V1.
+# in store B1s, planters (shrubs) in the hall, traffic cones in the hall, the main corridor H1
+# and V1.
 #
 # The robot starts in the main corridor H1 at (20, 32), facing east.
 name: indoor_corridors

@@ -130,6 +130,9 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
   world::WorldSpec spec;
   spec.name = top.string("name", fs::path(path).stem().string());
   spec.resolution = top.number("resolution", spec.resolution);
+  if (!top.has("bounds") && !top.has("source")) {
+    top.fail("bounds", "is required for a world built from primitives");
+  }
   if (top.has("bounds")) {
     YamlMap b = top.map("bounds");
     spec.bounds.min = b.vec3("min");

@@ -59,7 +59,7 @@ bool RobotConfig::operator==(const RobotConfig& o) const {
          body_height == o.body_height && ground_clearance == o.ground_clearance &&
          sensor_height == o.sensor_height && max_step == o.max_step &&
          max_slope_deg == o.max_slope_deg && min_floor_support == o.min_floor_support &&
-         observed_half_height == o.observed_half_height;
+         observed_half_height == o.observed_half_height && unobserved_floor == o.unobserved_floor;
 }
 
 }  // namespace gg::map

@@ -91,7 +91,13 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
     }
   }
   const int needed = std::max(1, static_cast<int>(std::ceil(robot_.min_floor_support * columns)));
-  if (grounded < needed) return {StateClass::kUnknown, grounded > 0 ? hi : ref};
+  if (grounded < needed) {
+    if (robot_.unobserved_floor == RobotConfig::UnobservedFloor::kFrontier) {
+      return {StateClass::kUnknown, grounded > 0 ? hi : ref};
+    }
+    // DSVP-style optimism: unobserved floor is level with the observed part, or the reference.
+    if (grounded == 0) return {StateClass::kFree, ref};
+  }
   if (robot_.terrainTooRough(hi - lo, tolerance_)) return {StateClass::kOccupied, hi};
   if (std::abs(hi - ref) > reach) return {StateClass::kOccupied, hi};
   return {StateClass::kFree, hi};

@@ -6,6 +6,7 @@
 
 #include "gg/common/error.h"
 #include "gg/map/robot_collision.h"
+#include "gg/map/robot_footprint.h"
 #include "gg/map/state_classifier.h"
 
 namespace gg::map {
@@ -133,6 +134,38 @@ TEST(RobotCollisionTest, FclAgreesWithOctomapAtCellBoundaries) {
     ++compared;
   }
   EXPECT_EQ(compared, 3000);
+}
+
+}  // namespace
+}  // namespace gg::map
+
+namespace gg::map {
+namespace {
+
+TEST(UnobservedFloorTest, FrontierByDefaultLevelWhenAssumed) {
+  OccupancyMap m{MapConfig()};
+  // Observed air around the sensor, floor never observed.
+  test::fillBox(m, Vec3(-3.0, -3.0, 0.0), Vec3(3.0, 3.0, 2.4), CellState::kFree);
+  RobotConfig robot;
+  EXPECT_EQ(StateClassifier(m, robot).classifyAt(1.0, 1.0, 0.0).state, StateClass::kUnknown);
+  robot.unobserved_floor = RobotConfig::UnobservedFloor::kAssumeLevel;
+  EXPECT_EQ(StateClassifier(m, robot).classifyAt(1.0, 1.0, 0.0).state, StateClass::kFree);
+  // An observed drop is still a negative obstacle under the optimistic policy.
+  test::fillBox(m, Vec3(-3.0, -3.0, -1.5), Vec3(0.0, 3.0, 0.0), CellState::kFree);
+  EXPECT_EQ(StateClassifier(m, robot).classifyAt(-1.5, 0.0, 0.0).state, StateClass::kOccupied);
+}
+
+TEST(UnobservedFloorTest, RobotFootprintMakesItsOwnStateKnown) {
+  OccupancyMap m{MapConfig()};
+  const RobotConfig robot;
+  StateClassifier classifier(m, robot);
+  const Vec3 sensor(0.15, 0.15, 0.75);
+  EXPECT_EQ(classifier.classify(sensor).state, StateClass::kUnknown);
+  insertRobotFootprint(m, robot, sensor);
+  EXPECT_EQ(m.cellState(Vec3(0.15, 0.15, -0.15)), CellState::kOccupied);
+  EXPECT_EQ(m.cellState(Vec3(0.15, 0.15, 0.45)), CellState::kFree);
+  // Cells outside the footprint disc stay unknown.
+  EXPECT_EQ(m.cellState(Vec3(1.05, 0.15, 0.45)), CellState::kUnknown);
 }
 
 }  // namespace

@@ -11,6 +11,13 @@ namespace gg::map {
 /// robot's state position is its sensor: ground height + `sensor_height`.
 struct RobotConfig {
   enum class Shape { kCylinder, kBox };
+  /// What an unobserved floor under the footprint means. kFrontier (default): the state is
+  /// unknown, a frontier. kAssumeLevel: the floor is assumed level with the observed part of the
+  /// footprint (or the reference ground), as DSVP's terrain map treats cells without points;
+  /// observed drops still count. A VLP-16 at 0.75 m never sees the floor within 2.8 m and only
+  /// rings of it beyond, so an exploration run from an empty map needs kAssumeLevel or ground
+  /// contact knowledge (see insertRobotFootprint).
+  enum class UnobservedFloor { kFrontier, kAssumeLevel };
 
   Shape shape = Shape::kCylinder;
   double radius = 0.3;            ///< Cylinder radius (m).
@@ -24,6 +31,7 @@ struct RobotConfig {
   /// Fraction of the footprint's ground columns that must have observed ground; with less the
   /// footprint is unknown (a frontier). At least one column is always required.
   double min_floor_support = 0.2;
+  UnobservedFloor unobserved_floor = UnobservedFloor::kFrontier;
   /// Half height of the slab around the sensor that must be observed (known) for a state to be
   /// free; DSVP checks a 0.4 m tall robot box around its node, i.e. +-0.2 m.
   double observed_half_height = 0.2;
