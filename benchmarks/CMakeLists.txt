@@ -11,3 +11,6 @@ if(GG_BUILD_TESTS)
            COMMAND bench_foundation --benchmark_min_time=0.01 --benchmark_filter=ClassifyState)
   set_tests_properties(bench_foundation_smoke PROPERTIES LABELS smoke TIMEOUT 300)
 endif()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake OPTIONAL)

@@ -48,3 +48,6 @@ if(GG_BUILD_TOOLS)
   gg_set_target_properties(graphgain)
   install(TARGETS graphgain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# The hull and gain modules (OMPL-free) have their own list file.
+include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake OPTIONAL)

@@ -46,3 +46,6 @@ if(GG_BUILD_TOOLS)
     set_tests_properties(cli_world_geb079 PROPERTIES LABELS cli TIMEOUT 300)
   endif()
 endif()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/planner_tests.cmake OPTIONAL)
