@@ -8,11 +8,13 @@
 
 #include "gg/common/types.h"
 #include "gg/map/state_classifier.h"
+#include "gg/planners/state_adapter.h"
 
 namespace gg::planners {
 
 /// An ompl::base::StateValidityChecker over gg::map::StateClassifier: a state is valid when it
-/// is classified free. classify() exposes the full class to failure-aware planners.
+/// is classified free. classify() exposes the full class to failure-aware planners, which find it
+/// with a dynamic_cast; other planners see an ordinary checker.
 ///
 /// Supported state spaces: RealVectorStateSpace of dimension 2 (x, y; the ground is searched
 /// near `ground_z`), of dimension 3 (the sensor position x, y, z) and SE2StateSpace (x, y, yaw;
@@ -28,13 +30,17 @@ class MapValidityChecker : public ompl::base::StateValidityChecker {
   /// Full classification of a state (free, occupied, unknown, outside window).
   map::StateResult classify(const ompl::base::State* state) const;
 
+  /// The sensor position the classifier uses for a state: (x, y, z) for R3 states, and
+  /// (x, y, ground_z + sensor height) for 2-D and SE2 states.
+  Vec3 sensorPosition(const ompl::base::State* state) const;
+
   const map::StateClassifier& classifier() const { return *classifier_; }
+  const StateAdapter& adapter() const { return adapter_; }
 
  private:
-  enum class Kind { kR2, kR3, kSE2 };
   std::shared_ptr<const map::StateClassifier> classifier_;
   double ground_z_;
-  Kind kind_;
+  StateAdapter adapter_;
 };
 
 }  // namespace gg::planners

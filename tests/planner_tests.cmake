@@ -1,0 +1,3 @@
+gg_add_test(test_gg_planners
+  SOURCES planners/test_conformance.cpp planners/test_exploration_rrg.cpp
+  DEPS gg::planners)

@@ -1,0 +1,212 @@
+// ExplorationRRG in exploration mode on hand-built maps: exact failure labels, PlannerData
+// export, determinism and re-use of the previous graph.
+#include <algorithm>
+
+#include "support/map_builders.h"
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "gg/map/state_classifier.h"
+#include "gg/planners/classifying_motion_validator.h"
+#include "gg/planners/exploration_goal.h"
+#include "gg/planners/exploration_rrg.h"
+
+namespace gg::planners {
+namespace {
+
+namespace ob = ompl::base;
+
+// Scores nodes by their x coordinate, so the best node is known and positive on the +x side.
+class XRanker : public ViewpointRanker {
+ public:
+  std::vector<double> scoreNodes(const ExplorationTree& tree) override {
+    ++calls;
+    std::vector<double> s;
+    for (const TreeNode& n : tree.nodes) s.push_back(n.position.x());
+    return s;
+  }
+  int calls = 0;
+};
+
+// An observed floor over x in [-6, 3), y in [-6, 6) with a wall face at x = 3.0; everything
+// else is unobserved.
+class ExplorationTest : public ::testing::Test {
+ protected:
+  ExplorationTest() : map_(map::MapConfig()) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    test::makeObservedFloor(map_, Vec2(-6.0, -6.0), Vec2(3.0, 6.0));
+    test::fillBox(map_, Vec3(3.0, -6.0, 0.0), Vec3(3.6, 6.0, 2.4), CellState::kOccupied);
+    classifier_ = std::make_shared<map::StateClassifier>(map_, map::RobotConfig());
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    ob::RealVectorBounds b(3);
+    b.setLow(-20.0);
+    b.setHigh(20.0);
+    space->setBounds(b);
+    si_ = std::make_shared<ob::SpaceInformation>(space);
+    installClassifier(si_, classifier_);
+    si_->setup();
+  }
+
+  std::shared_ptr<ExplorationRRG> makePlanner(double window_half, const Vec3& start,
+                                              std::uint32_t seed = 5) {
+    auto planner = std::make_shared<ExplorationRRG>(si_);
+    planner->setWindowHalfX(window_half);
+    planner->setWindowHalfY(window_half);
+    planner->setRanker(ranker_);
+    planner->setSeed(seed);
+    pdef_ = std::make_shared<ob::ProblemDefinition>(si_);
+    ob::ScopedState<> s(si_->getStateSpace());
+    s = std::vector<double>{start.x(), start.y(), start.z()};
+    pdef_->addStartState(s);
+    pdef_->setGoal(std::make_shared<ExplorationGoal>(si_));
+    planner->setProblemDefinition(pdef_);
+    planner->setup();
+    return planner;
+  }
+
+  map::OccupancyMap map_;
+  std::shared_ptr<map::StateClassifier> classifier_;
+  ob::SpaceInformationPtr si_;
+  ob::ProblemDefinitionPtr pdef_;
+  std::shared_ptr<XRanker> ranker_ = std::make_shared<XRanker>();
+};
+
+TEST_F(ExplorationTest, WallGivesOccupiedAndUnobservedGivesUnknownFailures) {
+  auto planner = makePlanner(15.0, Vec3(0.0, 0.0, 0.75));
+  const ob::PlannerStatus status = planner->solve(10.0);
+  EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+  const ExplorationTree& tree = planner->getExplorationTree();
+  const double r = map::RobotConfig().radius, step = classifier_->motionStep();
+  int occupied = 0, unknown = 0;
+  for (const ExpansionFailure& f : tree.failures) {
+    ASSERT_NE(f.label, PointLabel::kBeyondWindow);  // the window is larger than the map
+    if (f.label == PointLabel::kOccupied) {
+      // The wall's face: the first sample whose body touches x = 3.0.
+      EXPECT_GE(f.position.x(), 3.0 - r - 1e-9);
+      EXPECT_LE(f.position.x(), 3.0 - r + step + 1e-9);
+      ++occupied;
+    } else {
+      // The border of the observed region (footprint cells reach into unobserved space).
+      const bool border =
+          f.position.x() < -6.0 + r + 0.3 || std::abs(f.position.y()) > 6.0 - r - 0.3;
+      EXPECT_TRUE(border) << f.position.transpose();
+      ++unknown;
+    }
+    EXPECT_GE(f.parent, 0);
+    EXPECT_GE(f.fraction, 0.0);
+    EXPECT_LE(f.fraction, 1.0);
+  }
+  EXPECT_GT(occupied, 5);
+  EXPECT_GT(unknown, 5);
+  // The 9 m x 12 m observed region holds about 100 nodes at DSVP's 0.8 m spacing.
+  EXPECT_GT(tree.nodes.size(), 60u);
+}
+
+TEST_F(ExplorationTest, WindowEdgeGivesBeyondWindowFailures) {
+  auto planner = makePlanner(2.0, Vec3(0.0, 0.0, 0.75));
+  planner->solve(10.0);
+  const ExplorationTree& tree = planner->getExplorationTree();
+  int beyond = 0;
+  for (const ExpansionFailure& f : tree.failures) {
+    if (f.label != PointLabel::kBeyondWindow) continue;
+    ++beyond;
+    const double m = std::max(std::abs(f.position.x()), std::abs(f.position.y()));
+    EXPECT_GT(m, 2.0);
+    EXPECT_LE(m, 2.0 + 1.0 + 1e-9);  // within one maximal extension of the edge
+  }
+  EXPECT_GT(beyond, 5);
+  for (const TreeNode& n : tree.nodes) {
+    EXPECT_LE(std::max(std::abs(n.position.x()), std::abs(n.position.y())), 2.0 + 1e-9);
+  }
+}
+
+TEST_F(ExplorationTest, PlannerDataCarriesAllThreeLabelsAndCounts) {
+  auto planner = makePlanner(4.0, Vec3(0.0, 3.0, 0.75));
+  planner->solve(10.0);
+  ob::PlannerData data(si_);
+  planner->getPlannerData(data);
+  int tags[4] = {0, 0, 0, 0};
+  for (unsigned i = 0; i < data.numVertices(); ++i) ++tags[data.getVertex(i).getTag()];
+  const ExplorationTree& tree = planner->getExplorationTree();
+  EXPECT_EQ(static_cast<std::size_t>(tags[kNodeTag]), tree.nodes.size());
+  EXPECT_GT(tags[kOccupiedFailureTag], 0);
+  EXPECT_GT(tags[kUnknownFailureTag], 0);
+  EXPECT_GT(tags[kBeyondWindowFailureTag], 0);
+  EXPECT_EQ(data.properties["graph states INTEGER"], std::to_string(tree.nodes.size()));
+  EXPECT_EQ(data.properties["expansion failures INTEGER"], std::to_string(tree.failures.size()));
+  EXPECT_EQ(data.properties["occupied failures INTEGER"], std::to_string(tags[1]));
+  EXPECT_EQ(data.properties["unknown failures INTEGER"], std::to_string(tags[2]));
+  EXPECT_EQ(data.properties["beyond window failures INTEGER"], std::to_string(tags[3]));
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  // Undirected graph: both directions, so the edge count is twice the graph's.
+  EXPECT_EQ(data.numEdges(), 2 * tree.edges.size());
+}
+
+TEST_F(ExplorationTest, SolutionLeadsToTheBestScoredNodeAlongValidEdges) {
+  auto planner = makePlanner(15.0, Vec3(0.0, 0.0, 0.75));
+  planner->solve(10.0);
+  const auto& scores = planner->getNodeScores();
+  const auto path = pdef_->getSolutionPath();
+  ASSERT_TRUE(path);
+  const auto* end = path->as<ompl::geometric::PathGeometric>()->getStates().back();
+  const double* v = end->as<ob::RealVectorStateSpace::StateType>()->values;
+  EXPECT_DOUBLE_EQ(v[0], *std::max_element(scores.begin() + 1, scores.end()));
+  EXPECT_TRUE(path->check());
+  EXPECT_GE(ranker_->calls, 1);
+}
+
+TEST_F(ExplorationTest, SameSeedSameGraphAndFailures) {
+  auto a = makePlanner(6.0, Vec3(0.0, 0.0, 0.75), 42);
+  a->solve(10.0);
+  const ExplorationTree ta = a->getExplorationTree();
+  auto b = makePlanner(6.0, Vec3(0.0, 0.0, 0.75), 42);
+  b->solve(10.0);
+  const ExplorationTree& tb = b->getExplorationTree();
+  ASSERT_EQ(ta.nodes.size(), tb.nodes.size());
+  ASSERT_EQ(ta.failures.size(), tb.failures.size());
+  for (std::size_t i = 0; i < ta.nodes.size(); ++i) {
+    EXPECT_EQ(ta.nodes[i].position, tb.nodes[i].position);
+    EXPECT_EQ(ta.nodes[i].parent, tb.nodes[i].parent);
+  }
+  for (std::size_t i = 0; i < ta.failures.size(); ++i) {
+    EXPECT_EQ(ta.failures[i].position, tb.failures[i].position);
+    EXPECT_EQ(ta.failures[i].label, tb.failures[i].label);
+  }
+  EXPECT_EQ(ta.edges, tb.edges);
+}
+
+TEST_F(ExplorationTest, ReuseKeepsExactlyTheInWindowNodes) {
+  auto first = makePlanner(6.0, Vec3(-2.0, 0.0, 0.75));
+  first->solve(10.0);
+  std::vector<Vec3> seeds;
+  for (const TreeNode& n : first->getExplorationTree().nodes) seeds.push_back(n.position);
+  // The robot moved 2 m along -y; the new window is 3 m wide on each side.
+  const Vec3 root(-2.0, -2.0, 0.75);
+  std::size_t inside = 0;
+  for (const Vec3& p : seeds) {
+    inside += std::abs(p.x() - root.x()) <= 3.0 && std::abs(p.y() - root.y()) <= 3.0 ? 1 : 0;
+  }
+  auto second = makePlanner(3.0, root);
+  second->setSeedNodes(seeds);
+  second->solve(ob::plannerAlwaysTerminatingCondition());
+  const ExplorationTree& tree = second->getExplorationTree();
+  EXPECT_EQ(tree.nodes.size(), 1 + inside);
+  for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
+    EXPECT_TRUE(std::find(seeds.begin(), seeds.end(), tree.nodes[i].position) != seeds.end());
+  }
+  // clear() forgets the seeds and the graph.
+  second->clear();
+  EXPECT_TRUE(second->getExplorationTree().nodes.empty());
+}
+
+TEST_F(ExplorationTest, StartInCollisionIsInvalidStart) {
+  auto planner = makePlanner(15.0, Vec3(2.9, 0.0, 0.75));
+  EXPECT_EQ(planner->solve(0.5), ob::PlannerStatus::INVALID_START);
+}
+
+}  // namespace
+}  // namespace gg::planners
