@@ -164,8 +164,9 @@ TEST(UnobservedFloorTest, RobotFootprintMakesItsOwnStateKnown) {
   insertRobotFootprint(m, robot, sensor);
   EXPECT_EQ(m.cellState(Vec3(0.15, 0.15, -0.15)), CellState::kOccupied);
   EXPECT_EQ(m.cellState(Vec3(0.15, 0.15, 0.45)), CellState::kFree);
-  // Cells outside the footprint disc stay unknown.
+  // Cells outside the footprint stay unknown, and the robot's own state is now free.
   EXPECT_EQ(m.cellState(Vec3(1.05, 0.15, 0.45)), CellState::kUnknown);
+  EXPECT_EQ(classifier.classify(sensor).state, StateClass::kFree);
 }
 
 }  // namespace

@@ -9,8 +9,9 @@ namespace gg::map {
 
 /// Writes what a robot standing with its sensor at `sensor_position` knows without its LiDAR:
 /// the floor cells under its footprint are occupied (its wheels stand on them) and the cells from
-/// the ground up to the top of the observed slab are free (its body is there). Only cells whose
-/// centre lies inside the footprint disc are touched. The exploration loop calls this at every
+/// the ground up to the top of the observed slab are free (its body is there). The cells touched
+/// are those the classifier examines for this pose (squares meeting the footprint disc), so the
+/// robot's own state classifies as free on flat ground. The exploration loop calls this at every
 /// pose, as a ground robot's odometry and terrain contact provide this knowledge.
 void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot,
                           const Vec3& sensor_position);

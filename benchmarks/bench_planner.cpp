@@ -1,0 +1,162 @@
+// ExplorationRRG throughput on the default world's LiDAR map snapshot, side by side with OMPL's
+// stock RRT using the same validity checker and motion validator, plus the cost split of one
+// extension attempt (sampling, nearest neighbour, motion classification). Build RelWithDebInfo
+// or Release; never benchmark Debug builds.
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "map_snapshot.h"
+#include <benchmark/benchmark.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "gg/planners/classifying_motion_validator.h"
+#include "gg/planners/exploration_goal.h"
+#include "gg/planners/exploration_rrg.h"
+
+namespace {
+
+using namespace gg;
+namespace ob = ompl::base;
+
+// Scores no node: the planner runs to its node budget or the time limit.
+class NoGainRanker : public planners::ViewpointRanker {
+ public:
+  std::vector<double> scoreNodes(const ExplorationTree& tree) override {
+    return std::vector<double>(tree.nodes.size(), 0.0);
+  }
+};
+
+// A 2-D space over the 30 m x 30 m window around the start, with graphgain's classifier.
+ob::SpaceInformationPtr makeSpace(const bench::MapSnapshot& s) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds b(2);
+  b.setLow(0, s.sensor.x() - 15.0);
+  b.setHigh(0, s.sensor.x() + 15.0);
+  b.setLow(1, s.sensor.y() - 15.0);
+  b.setHigh(1, s.sensor.y() + 15.0);
+  space->setBounds(b);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  // Aliasing shared_ptr: the snapshot owns the classifier for the whole process.
+  planners::installClassifier(
+      si, std::shared_ptr<const map::StateClassifier>(std::shared_ptr<void>(), s.classifier.get()),
+      s.floor.start_ground_z);
+  si->setup();
+  return si;
+}
+
+ob::ProblemDefinitionPtr makeProblem(const ob::SpaceInformationPtr& si, const Vec3& start) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> st(si->getStateSpace());
+  st = std::vector<double>{start.x(), start.y()};
+  pdef->addStartState(st);
+  pdef->setGoal(std::make_shared<planners::ExplorationGoal>(si));
+  return pdef;
+}
+
+// Runs `planner` for a fixed time per benchmark iteration and reports extension attempts (RRT:
+// one motion check per iteration) per second.
+void runFor(benchmark::State& state, const ob::SpaceInformationPtr& si, ob::Planner& planner,
+            const std::function<double()>& attempts) {
+  const double budget = 0.2;
+  double total = 0.0, seconds = 0.0;
+  for (auto _ : state) {
+    planner.clear();
+    si->getMotionValidator()->resetMotionCounter();
+    const auto t0 = std::chrono::steady_clock::now();
+    planner.solve(budget);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    total += attempts();
+  }
+  state.counters["attempts_per_s"] = total / seconds;
+}
+
+void BM_ExplorationRRGAttempts(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const bench::MapSnapshot& s = bench::MapSnapshot::get();
+  auto si = makeSpace(s);
+  planners::ExplorationRRG planner(si);
+  planner.setRanker(std::make_shared<NoGainRanker>());
+  planner.setMaxNewNodes(5000);  // run for the whole time budget
+  planner.setMinNewNodesWithGain(5000);
+  planner.setProblemDefinition(makeProblem(si, s.sensor));
+  planner.setup();
+  runFor(state, si, planner, [&] {
+    ob::PlannerData data(si);
+    planner.getPlannerData(data);
+    return std::stod(data.properties["iterations INTEGER"]);
+  });
+  state.counters["graph_states"] = static_cast<double>(planner.getExplorationTree().nodes.size());
+}
+BENCHMARK(BM_ExplorationRRGAttempts)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_OmplRRTAttempts(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const bench::MapSnapshot& s = bench::MapSnapshot::get();
+  auto si = makeSpace(s);
+  ompl::geometric::RRT planner(si);
+  planner.setRange(1.0);  // DSVP's maximal extension, as ExplorationRRG uses
+  planner.setGoalBias(0.0);
+  planner.setProblemDefinition(makeProblem(si, s.sensor));
+  planner.setup();
+  runFor(state, si, planner, [&] {
+    const auto& mv = si->getMotionValidator();
+    return static_cast<double>(mv->getValidMotionCount() + mv->getInvalidMotionCount());
+  });
+}
+BENCHMARK(BM_OmplRRTAttempts)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The cost split of one attempt.
+void BM_SplitSampleDisc(benchmark::State& state) {
+  ompl::RNG rng;
+  rng.setLocalSeed(1);
+  double x = 0.0;
+  for (auto _ : state) {
+    const double r = 21.2 * std::sqrt(rng.uniform01());
+    const double a = rng.uniformReal(-M_PI, M_PI);
+    x += r * std::cos(a) + r * std::sin(a);
+  }
+  benchmark::DoNotOptimize(x);
+}
+BENCHMARK(BM_SplitSampleDisc);
+
+void BM_SplitNearestOf200(benchmark::State& state) {
+  ompl::NearestNeighborsGNAT<Vec2*> nn;
+  nn.setDistanceFunction([](const Vec2* a, const Vec2* b) { return (*a - *b).norm(); });
+  std::vector<Vec2> pts(200), queries(1024);
+  ompl::RNG rng;
+  rng.setLocalSeed(2);
+  for (Vec2& p : pts) p = Vec2(rng.uniformReal(-15, 15), rng.uniformReal(-15, 15));
+  for (Vec2& p : queries) p = Vec2(rng.uniformReal(-15, 15), rng.uniformReal(-15, 15));
+  for (Vec2& p : pts) nn.add(&p);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(nn.nearest(&queries[i++ & 1023]));
+}
+BENCHMARK(BM_SplitNearestOf200);
+
+void BM_SplitClassifyMotion1m(benchmark::State& state) {
+  const bench::MapSnapshot& s = bench::MapSnapshot::get();
+  ompl::RNG rng;
+  rng.setLocalSeed(3);
+  std::vector<std::pair<Vec3, Vec3>> motions(1024);
+  for (auto& m : motions) {
+    const double a = rng.uniformReal(-M_PI, M_PI);
+    m.first = s.sensor + Vec3(rng.uniformReal(-6, 6), rng.uniformReal(-6, 6), 0.0);
+    m.second = m.first + Vec3(std::cos(a), std::sin(a), 0.0);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& m = motions[i++ & 1023];
+    benchmark::DoNotOptimize(s.classifier->classifyMotion(m.first, m.second));
+  }
+}
+BENCHMARK(BM_SplitClassifyMotion1m);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,32 @@
+#ifndef GG_BENCHMARKS_MAP_SNAPSHOT_H_
+#define GG_BENCHMARKS_MAP_SNAPSHOT_H_
+
+#include <memory>
+
+#include "gg/common/types.h"
+#include "gg/map/occupancy_map.h"
+#include "gg/map/state_classifier.h"
+#include "gg/world/ground_truth.h"
+#include "gg/world/reachability.h"
+
+namespace gg::bench {
+
+/// The benchmarks' common scenario: the default world (or the file named by GG_BENCH_WORLD)
+/// and a robot map made by the simulated LiDAR from 20 reachable poses within 6 m of the start,
+/// with the robot's footprint knowledge at each pose. Built once per process (deterministic).
+struct MapSnapshot {
+  world::GroundTruth truth;
+  world::FloorAnalysis floor;
+  std::unique_ptr<map::OccupancyMap> map;
+  std::unique_ptr<map::StateClassifier> classifier;
+  Vec3 sensor = Vec3::Zero();  ///< The start's sensor position.
+
+  static const MapSnapshot& get();
+
+ private:
+  MapSnapshot();
+};
+
+}  // namespace gg::bench
+
+#endif  // GG_BENCHMARKS_MAP_SNAPSHOT_H_
