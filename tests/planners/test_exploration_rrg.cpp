@@ -210,3 +210,42 @@ TEST_F(ExplorationTest, StartInCollisionIsInvalidStart) {
 
 }  // namespace
 }  // namespace gg::planners
+
+namespace gg::planners {
+namespace {
+
+TEST(ClassifyingMotionValidatorTest, CountersAndLastValidAreOmplConformant) {
+  map::OccupancyMap m{map::MapConfig()};
+  test::makeObservedFloor(m, Vec2(-3.0, -3.0), Vec2(3.0, 3.0));
+  test::fillBox(m, Vec3(1.5, -3.0, 0.0), Vec3(2.1, 3.0, 2.4), CellState::kOccupied);
+  auto classifier = std::make_shared<map::StateClassifier>(m, map::RobotConfig());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(-3.0, 3.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  installClassifier(si, classifier);
+  si->setup();
+  const auto& mv = si->getMotionValidator();
+  ob::ScopedState<> a(space), b(space), c(space);
+  a = std::vector<double>{-1.0, 0.0};
+  b = std::vector<double>{0.5, 0.0};
+  c = std::vector<double>{2.5, 0.0};
+  EXPECT_TRUE(mv->checkMotion(a.get(), b.get()));
+  EXPECT_FALSE(mv->checkMotion(a.get(), c.get()));
+  std::pair<ob::State*, double> last(si->allocState(), -1.0);
+  EXPECT_FALSE(mv->checkMotion(a.get(), c.get(), last));
+  // The last valid sample keeps the body 0.3 m away from the wall face at x = 1.5.
+  EXPECT_LE(last.first->as<ob::RealVectorStateSpace::StateType>()->values[0], 1.2 + 1e-9);
+  EXPECT_GT(last.second, 0.0);
+  EXPECT_LT(last.second, 1.0);
+  si->freeState(last.first);
+  EXPECT_EQ(mv->getValidMotionCount(), 1u);
+  EXPECT_EQ(mv->getInvalidMotionCount(), 2u);
+  // A stock planner sees an ordinary checker.
+  ob::ScopedState<> inside_wall(space);
+  inside_wall = std::vector<double>{1.8, 0.0};
+  EXPECT_TRUE(si->isValid(a.get()));
+  EXPECT_FALSE(si->isValid(inside_wall.get()));
+}
+
+}  // namespace
+}  // namespace gg::planners
