@@ -110,8 +110,9 @@ double SimulatedLidar::castRay(const Vec3& o, const Vec3& d) const {
   }
 }
 
-void SimulatedLidar::scan(const Vec3& origin, double yaw, Scan& out) const {
+void SimulatedLidar::scan(const Vec3& origin, double yaw, Scan& out, double stamp_s) const {
   out.origin = origin;
+  out.stamp_s = stamp_s;
   out.points.resize(directions_.size());
   const double c = std::cos(yaw), s = std::sin(yaw);
   // Each ray writes its own slot, so the rays split over threads without sharing anything;

@@ -75,7 +75,8 @@ TEST(LidarTest, ScanIsDeterministicAndMissesLieBeyondMaxRange) {
   SimulatedLidar lidar(truth.grid(), LidarConfig());
   Scan a, b;
   lidar.scan(Vec3(2.0, 0.0, 0.75), 0.3, a);
-  lidar.scan(Vec3(2.0, 0.0, 0.75), 0.3, b);
+  lidar.scan(Vec3(2.0, 0.0, 0.75), 0.3, b, 4 * lidar.scanPeriod());
+  EXPECT_DOUBLE_EQ(b.stamp_s, 0.8);  // the fifth scan at 5 Hz
   ASSERT_EQ(a.points.size(), 16u * 360u);
   EXPECT_EQ(a.points, b.points);
   EXPECT_GT(a.hits, 0u);

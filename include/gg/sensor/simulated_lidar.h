@@ -39,9 +39,12 @@ class SimulatedLidar {
   /// Distance at which misses are reported (beyond max_range).
   double missDistance() const { return miss_distance_; }
 
-  /// Simulates one scan from the sensor position with heading yaw into `out` (its storage is
-  /// reused, so repeated scans do not allocate).
-  void scan(const Vec3& origin, double yaw, Scan& out) const;
+  /// Simulates one scan from the sensor position with heading yaw at simulated time `stamp_s`
+  /// into `out` (its storage is reused, so repeated scans do not allocate).
+  void scan(const Vec3& origin, double yaw, Scan& out, double stamp_s = 0.0) const;
+
+  /// Simulated time between two scans (1 / rate_hz).
+  double scanPeriod() const { return 1.0 / config_.rate_hz; }
 
   /// Casts one ray; returns the hit distance or a negative value for a miss within max_range.
   double castRay(const Vec3& origin, const Vec3& unit_direction) const;
