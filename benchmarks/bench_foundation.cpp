@@ -30,14 +30,7 @@ BENCHMARK(BM_ClassifyState);
 
 void BM_ClassifyMotion1m(benchmark::State& state) {
   const bench::MapSnapshot& s = bench::MapSnapshot::get();
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-8.0, 8.0), a(0.0, 6.283185307179586);
-  std::vector<std::pair<Vec3, Vec3>> motions(1024);
-  for (auto& m : motions) {
-    const double t = a(rng);
-    m.first = s.sensor + Vec3(u(rng), u(rng), 0.0);
-    m.second = m.first + Vec3(std::cos(t), std::sin(t), 0.0);
-  }
+  const auto motions = s.motions1m(1024);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& m = motions[i++ & 1023];

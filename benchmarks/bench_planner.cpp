@@ -141,14 +141,7 @@ BENCHMARK(BM_SplitNearestOf200);
 
 void BM_SplitClassifyMotion1m(benchmark::State& state) {
   const bench::MapSnapshot& s = bench::MapSnapshot::get();
-  ompl::RNG rng;
-  rng.setLocalSeed(3);
-  std::vector<std::pair<Vec3, Vec3>> motions(1024);
-  for (auto& m : motions) {
-    const double a = rng.uniformReal(-M_PI, M_PI);
-    m.first = s.sensor + Vec3(rng.uniformReal(-6, 6), rng.uniformReal(-6, 6), 0.0);
-    m.second = m.first + Vec3(std::cos(a), std::sin(a), 0.0);
-  }
+  const auto motions = s.motions1m(1024);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& m = motions[i++ & 1023];

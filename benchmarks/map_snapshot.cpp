@@ -1,5 +1,6 @@
 #include "map_snapshot.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -39,6 +40,18 @@ MapSnapshot::MapSnapshot() {
     }
   }
   classifier = std::make_unique<map::StateClassifier>(*map, robot);
+}
+
+std::vector<std::pair<Vec3, Vec3>> MapSnapshot::motions1m(std::size_t n) const {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-8.0, 8.0), a(0.0, 6.283185307179586);
+  std::vector<std::pair<Vec3, Vec3>> motions(n);
+  for (auto& m : motions) {
+    const double t = a(rng);
+    m.first = sensor + Vec3(u(rng), u(rng), 0.0);
+    m.second = m.first + Vec3(std::cos(t), std::sin(t), 0.0);
+  }
+  return motions;
 }
 
 const MapSnapshot& MapSnapshot::get() {

@@ -2,6 +2,8 @@
 #define GG_BENCHMARKS_MAP_SNAPSHOT_H_
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "gg/common/types.h"
 #include "gg/map/occupancy_map.h"
@@ -22,6 +24,10 @@ struct MapSnapshot {
   Vec3 sensor = Vec3::Zero();  ///< The start's sensor position.
 
   static const MapSnapshot& get();
+
+  /// `n` deterministic 1 m motions (sensor positions) starting within 8 m of the start, in
+  /// random directions: the motion-classification workload of the benchmarks.
+  std::vector<std::pair<Vec3, Vec3>> motions1m(std::size_t n) const;
 
  private:
   MapSnapshot();
