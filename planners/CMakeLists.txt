@@ -4,3 +4,9 @@ gg_add_library(planners
           src/exploration_rrg.cpp src/exploration_rrg_solve.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
   PUBLIC_DEPS gg::map gg::ompl)
+
+# The bridge from the planner's ranking interface to the gain module.
+gg_add_library(planners_gain
+  SOURCES src/gain_ranker.cpp
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC_DEPS gg::planners gg::gain)

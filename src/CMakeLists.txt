@@ -43,8 +43,10 @@ gg_add_library(config
   PRIVATE_DEPS yaml-cpp)
 
 if(GG_BUILD_TOOLS)
-  add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp)
-  target_link_libraries(graphgain PRIVATE gg::config gg::io gg::sensor CLI11::CLI11)
+  add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp
+                           tools/plan_command.cpp tools/plan_picture.cpp)
+  target_link_libraries(graphgain PRIVATE gg::config gg::io gg::sensor gg::planners_gain
+                                          CLI11::CLI11)
   gg_set_target_properties(graphgain)
   install(TARGETS graphgain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -33,6 +33,13 @@ if(GG_BUILD_TOOLS)
                      --out "${CMAKE_CURRENT_BINARY_DIR}/cli/${name}")
     set_tests_properties(cli_world_${name} PROPERTIES LABELS cli TIMEOUT 300)
   endforeach()
+  foreach(method graph unknown)
+    add_test(NAME cli_plan_railing_room_${method}
+             COMMAND graphgain plan --config "${PROJECT_SOURCE_DIR}/configs/worlds/railing_room.yaml"
+                     --gain ${method} --out "${CMAKE_CURRENT_BINARY_DIR}/cli/plan_${method}")
+    set_tests_properties(cli_plan_railing_room_${method} PROPERTIES LABELS cli TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "Exact solution")
+  endforeach()
   foreach(bad bad_world_unknown_key bad_world_start_in_wall)
     add_test(NAME cli_rejects_${bad}
              COMMAND graphgain world --config "${CMAKE_CURRENT_SOURCE_DIR}/data/${bad}.yaml"

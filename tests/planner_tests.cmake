@@ -1,3 +1,4 @@
 gg_add_test(test_gg_planners
   SOURCES planners/test_conformance.cpp planners/test_exploration_rrg.cpp
-  DEPS gg::planners)
+          planners/test_gain_ranker.cpp
+  DEPS gg::planners_gain)

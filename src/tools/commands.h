@@ -27,6 +27,8 @@ struct WorldOptions {
 Command addWorldCommand(CLI::App& app);
 /// `graphgain scan`: simulate LiDAR scans at the start pose into the robot's map.
 Command addScanCommand(CLI::App& app);
+/// `graphgain plan`: one local planning iteration (ExplorationRRG + hull + gain) at the start.
+Command addPlanCommand(CLI::App& app);
 
 }  // namespace gg::tools
 

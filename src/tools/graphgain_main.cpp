@@ -1,4 +1,4 @@
-// graphgain: the command-line front end (world, scan; explore and bench come with later issues).
+// graphgain: the command-line front end (world, scan, plan; explore and bench come later).
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   std::map<std::string, gg::tools::Command> commands;
   commands["world"] = gg::tools::addWorldCommand(app);
   commands["scan"] = gg::tools::addScanCommand(app);
+  commands["plan"] = gg::tools::addPlanCommand(app);
   CLI11_PARSE(app, argc, argv);
   const std::string name = app.get_subcommands().front()->get_name();
   try {

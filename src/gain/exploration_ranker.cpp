@@ -1,0 +1,207 @@
+#include "gg/gain/exploration_ranker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+#include "gg/gain/dtw.h"
+#include "gg/gain/gain_factory.h"
+#include "gg/hull/hull_builder.h"
+
+namespace gg::gain {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+ExplorationRanker::ExplorationRanker(const map::OccupancyMap& map, const GainConfig& config,
+                                     const hull::HullConfig& hull_config)
+    : ExplorationRanker(makeGainEvaluator(map, config), config, hull_config) {}
+
+ExplorationRanker::ExplorationRanker(std::unique_ptr<GainEvaluator> evaluator,
+                                     const GainConfig& config, const hull::HullConfig& hull_config)
+    : config_(config), hull_config_(hull_config), evaluator_(std::move(evaluator)) {
+  config_.validate();
+  hull_config_.validate();
+  if (!evaluator_) throw std::invalid_argument("ExplorationRanker: no gain evaluator");
+}
+
+ExplorationRanker::~ExplorationRanker() = default;
+
+void ExplorationRanker::setPreviousPath(const std::vector<Vec3>& path) {
+  if (path.size() < 2) {
+    direction_.reset();
+    return;
+  }
+  setExplorationDirection((path.back() - path.front()).head<2>());
+}
+
+void ExplorationRanker::setExplorationDirection(const Vec2& direction) {
+  const double n = direction.norm();
+  if (!std::isfinite(n) || n <= 0.0) {
+    direction_.reset();
+    return;
+  }
+  direction_ = direction / n;
+}
+
+void ExplorationRanker::shortestPaths(const ExplorationTree& tree, RankingResult* out) {
+  const std::size_t n = tree.nodes.size();
+  if (adjacency_.size() < n) adjacency_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) adjacency_[i].clear();
+  const auto link = [&](int a, int b) {
+    if (a < 0 || b < 0 || a == b || static_cast<std::size_t>(a) >= n ||
+        static_cast<std::size_t>(b) >= n) {
+      return;  // malformed links are ignored
+    }
+    const double w = (tree.nodes[a].position - tree.nodes[b].position).norm();
+    adjacency_[a].emplace_back(b, w);
+    adjacency_[b].emplace_back(a, w);
+  };
+  for (const auto& e : tree.edges) link(e.first, e.second);
+  for (std::size_t i = 0; i < n; ++i) link(tree.nodes[i].parent, static_cast<int>(i));
+  out->path_length.assign(n, std::numeric_limits<double>::infinity());
+  predecessor_.assign(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  out->path_length[static_cast<std::size_t>(tree.root)] = 0.0;
+  queue.emplace(0.0, tree.root);
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > out->path_length[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [w, len] : adjacency_[static_cast<std::size_t>(u)]) {
+      const double nd = d + len;
+      if (nd < out->path_length[static_cast<std::size_t>(w)]) {
+        out->path_length[static_cast<std::size_t>(w)] = nd;
+        predecessor_[static_cast<std::size_t>(w)] = u;
+        queue.emplace(nd, w);
+      }
+    }
+  }
+}
+
+void ExplorationRanker::densities(const ExplorationTree& tree) {
+  // N = 1 + nodes within the surround range (the node itself included), by a sweep in x.
+  const std::size_t n = tree.nodes.size();
+  const double r = config_.ranking.surround_range_m;
+  density_.assign(n, 1);
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<int>(i);
+  std::sort(order_.begin(), order_.end(), [&tree](int a, int b) {
+    return tree.nodes[a].position.x() < tree.nodes[b].position.x();
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = tree.nodes[order_[i]].position;
+    ++density_[order_[i]];  // itself (DSVP's loop meets the vertex itself at distance 0)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Vec3& q = tree.nodes[order_[j]].position;
+      if (q.x() - p.x() >= r) break;
+      if ((q - p).norm() < r) {
+        ++density_[order_[i]];
+        ++density_[order_[j]];
+      }
+    }
+  }
+}
+
+RankingResult ExplorationRanker::rank(const ExplorationTree& tree) {
+  const Clock::time_point t_start = Clock::now();
+  RankingResult out;
+  const std::size_t n = tree.nodes.size();
+  if (n == 0 || tree.root < 0 || static_cast<std::size_t>(tree.root) >= n) return out;
+  const Vec3 robot = tree.nodes[static_cast<std::size_t>(tree.root)].position;
+
+  GainContext context;
+  if (config_.clip_to_window) {
+    Aabb window;
+    window.min = robot - config_.window_half_extent_m;
+    window.max = robot + config_.window_half_extent_m;
+    context.window = window;
+  }
+  if (config_.method == GainMethod::kGraph) {
+    const Clock::time_point t0 = Clock::now();
+    hull_ = hull::buildHull(tree, hull_config_);
+    out.hull_vertices = hull_.size();
+    context.hull = &hull_;
+    out.timings.hull_ms = msSince(t0);
+  } else {
+    hull_ = hull::LabeledPolygon();
+  }
+
+  const Clock::time_point t_gain = Clock::now();
+  evaluator_->prepare(context);
+  out.volumetric_gain.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.volumetric_gain[i] = evaluator_->evaluate(tree.nodes[i].position).volume_m3;
+  }
+  out.timings.gain_ms = msSince(t_gain);
+
+  const Clock::time_point t_score = Clock::now();
+  const RankingConfig& rc = config_.ranking;
+  shortestPaths(tree, &out);
+  densities(tree);
+  out.exploration_gain.assign(n, 0.0);
+  for (std::size_t v = 0; v < n; ++v) {
+    const double length = out.path_length[v];
+    if (static_cast<int>(v) == tree.root || !std::isfinite(length)) continue;
+    double g = out.volumetric_gain[v];
+    if ((tree.nodes[v].position - robot).norm() < rc.min_gain_range_m) g = 0.0;
+    if (g > 0.0 && direction_) {
+      // The path root -> v and its reference along the exploration direction.
+      path_xy_.clear();
+      for (int u = static_cast<int>(v); u >= 0; u = predecessor_[static_cast<std::size_t>(u)]) {
+        path_xy_.push_back(tree.nodes[static_cast<std::size_t>(u)].position.head<2>());
+      }
+      std::reverse(path_xy_.begin(), path_xy_.end());
+      const std::size_t count = path_xy_.size();
+      const double spacing = length / static_cast<double>(count);
+      reference_.resize(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        reference_[i] = robot.head<2>() + *direction_ * (spacing * static_cast<double>(i + 1));
+      }
+      const double dtw = dtwDistance(path_xy_.data(), count, reference_.data(), count, &dtw_rows_);
+      g /= branchSimilarityDivisor(dtw, rc.direction_coeff, rc.dtw_log_floor);
+    }
+    // A node at the root's position (zero path length) has no distance to degress by.
+    g = length > 0.0 ? g * rc.degressive_coeff / length *
+                           std::exp(rc.density_coeff * static_cast<double>(density_[v]))
+                     : 0.0;
+    out.exploration_gain[v] = g;
+  }
+  // Path scores, summed along the predecessor chains.
+  out.score.assign(n, 0.0);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (static_cast<int>(v) == tree.root || !std::isfinite(out.path_length[v])) continue;
+    double s = 0.0;
+    for (int u = static_cast<int>(v); u >= 0; u = predecessor_[static_cast<std::size_t>(u)]) {
+      s += out.exploration_gain[static_cast<std::size_t>(u)];
+    }
+    out.score[v] = s;
+    if (s > out.best_score) {
+      out.best_score = s;
+      out.best = static_cast<int>(v);
+    }
+  }
+  if (out.best >= 0) {
+    for (int u = out.best; u >= 0; u = predecessor_[static_cast<std::size_t>(u)]) {
+      out.best_path.push_back(u);
+    }
+    std::reverse(out.best_path.begin(), out.best_path.end());
+  }
+  out.timings.score_ms = msSince(t_score);
+  out.timings.total_ms = msSince(t_start);
+  return out;
+}
+
+}  // namespace gg::gain
