@@ -72,9 +72,10 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
     recordFailure(target, PointLabel::kBeyondWindow, near->index, 1.0, scratch);
     return Extension::kFailed;
   }
-  // DSVP's minimum vertex spacing, tested before the (far more expensive) motion check: a
-  // target that would not become a node is not an expansion attempt and records nothing.
-  if (spacing_ > 0.0) {
+  // DSVP's minimum vertex spacing (exploration mode only, like the minimum extension: toward a
+  // goal it would forbid the node that reaches the goal region), tested before the far more
+  // expensive motion check: a target that would not become a node records nothing.
+  if (ranker_ && spacing_ > 0.0) {
     Node probe;
     probe.state = scratch;
     probe.position = target;
