@@ -117,7 +117,7 @@ bool SectorOutcomes::build(const LatticePolygon& polygon, const AngularIndex& in
     interval_value_[k] = common != 1 ? kUndecided : (edges[edge].passable ? kPass : kBlock);
   }
   // Greedy merge around the circle, starting with a tentative boundary at direction 0.
-  // Direction values are never undecided unless ties overflow; both then force boundaries.
+  // An undecided interval never merges, so it becomes a sector of its own.
   std::vector<int>& starts = starts_;
   std::vector<std::int8_t>& values = values_;
   starts.assign(1, 0);

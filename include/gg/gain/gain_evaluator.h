@@ -23,8 +23,8 @@ struct GainValue {
 
 /// What an evaluator needs besides the viewpoint, fixed for one planning iteration.
 struct GainContext {
-  /// The filtered concave hull P_ch; required by Graph Gain, ignored by Unknown Gain. It must
-  /// outlive the next prepare() only during prepare() itself (evaluators copy what they need).
+  /// The filtered concave hull P_ch; required by Graph Gain, ignored by Unknown Gain. It is
+  /// read during prepare() only (evaluators copy what they need).
   const hull::LabeledPolygon* hull = nullptr;
   /// The sliding window [min, max) (world frame); cells outside it are not counted. None: no
   /// clipping.
