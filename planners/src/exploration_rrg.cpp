@@ -161,6 +161,7 @@ void ExplorationRRG::clear() {
   if (nn_) nn_->clear();
   sampler_.reset();
   tree_ = ExplorationTree();
+  predecessor_.clear();
   scores_.clear();
   seeds_.clear();
   iterations_ = 0;
@@ -222,7 +223,7 @@ std::vector<double> ExplorationRRG::shortestCosts(std::vector<int>* previous) co
 }
 
 void ExplorationRRG::rebuildTree() {
-  const std::vector<double> cost = shortestCosts(nullptr);
+  const std::vector<double> cost = shortestCosts(&predecessor_);
   tree_.nodes.clear();
   tree_.edges.clear();
   tree_.root = 0;

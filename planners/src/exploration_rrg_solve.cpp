@@ -264,10 +264,9 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     difference = best;
   }
   if (target < 0) return ob::PlannerStatus::TIMEOUT;
-  std::vector<int> previous;
-  shortestCosts(&previous);
+  // rebuildTree() above left the shortest-path predecessors of the final graph.
   std::vector<int> chain;
-  for (int v = target; v >= 0; v = previous[v]) chain.push_back(v);
+  for (int v = target; v >= 0; v = predecessor_[v]) chain.push_back(v);
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append(nodes_[*it]->state);
   pdef_->addSolutionPath(path, !exact, difference, getName());

@@ -129,6 +129,7 @@ class ExplorationRRG : public ompl::base::Planner {
   std::vector<Node*> nodes_;
   std::vector<ompl::base::State*> failure_states_;
   ExplorationTree tree_;
+  std::vector<int> predecessor_;  // shortest-path predecessor of each node (rebuildTree)
   std::vector<double> scores_;
   std::vector<Vec3> seeds_;
   ViewpointRankerPtr ranker_;
