@@ -37,9 +37,9 @@ gg_add_library(io
 
 # config is the only module that includes yaml-cpp.
 gg_add_library(config
-  SOURCES config/yaml_reader.cpp config/world_loader.cpp
+  SOURCES config/yaml_reader.cpp config/world_loader.cpp config/planner_loader.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
-  PUBLIC_DEPS gg::world gg::sensor
+  PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull
   PRIVATE_DEPS yaml-cpp)
 
 if(GG_BUILD_TOOLS)

@@ -1,4 +1,4 @@
 gg_add_test(test_gg_planners
   SOURCES planners/test_conformance.cpp planners/test_exploration_rrg.cpp
-          planners/test_gain_ranker.cpp
-  DEPS gg::planners_gain)
+          planners/test_gain_ranker.cpp config/test_planner_loader.cpp
+  DEPS gg::planners_gain gg::config)

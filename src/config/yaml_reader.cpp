@@ -86,6 +86,30 @@ std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<d
   return out;
 }
 
+std::vector<std::string> YamlMap::strings(const std::string& key,
+                                          const std::vector<std::string>& fallback) {
+  const YAML::Node n = get(key);
+  if (!n) return fallback;
+  if (!n.IsSequence()) fail(key, "expected a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) fail(key + "[" + std::to_string(i) + "]", "expected a string");
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
+std::map<std::string, std::string> YamlMap::scalars() {
+  std::map<std::string, std::string> out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    read_.insert(key);
+    if (!it->second.IsScalar()) fail(key, "expected a single value");
+    out[key] = it->second.Scalar();
+  }
+  return out;
+}
+
 Vec2 YamlMap::vec2(const std::string& key) {
   const std::vector<double> v = numbers(key, {});
   if (v.size() != 2) fail(key, "expected a list [x, y] of 2 numbers");

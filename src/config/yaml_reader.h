@@ -2,6 +2,7 @@
 #define GG_SRC_CONFIG_YAML_READER_H_
 
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ class YamlMap {
   Vec2 vec2(const std::string& key);
   Vec3 vec3(const std::string& key);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
+  std::vector<std::string> strings(const std::string& key,
+                                   const std::vector<std::string>& fallback);
+  /// Every key of this mapping with its scalar value as written (all keys count as read).
+  /// @throws ConfigError when a value is not a scalar.
+  std::map<std::string, std::string> scalars();
   /// Sub-mapping; the caller must call finish() on it.
   YamlMap map(const std::string& key);
   /// Calls f for every element (a mapping) of the list under key; absent key = empty list.

@@ -10,6 +10,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "gg/common/error.h"
+#include "gg/config/planner_loader.h"
 #include "gg/gain/gain_config.h"
 #include "gg/map/robot_footprint.h"
 #include "gg/planners/classifying_motion_validator.h"
@@ -30,7 +32,7 @@ Command addPlanCommand(CLI::App& app) {
       "gain ranking; writes plan.png");
   struct Options {
     WorldOptions world;
-    std::string out, gain = "graph", floor = "assume_level";
+    std::string out, gain, floor = "assume_level", planner_config;
     int scans = 2;
     unsigned seed = 1;
     double time = 5.0;
@@ -38,7 +40,10 @@ Command addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   o->world.add(*cmd);
   cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
-  cmd->add_option("--gain", o->gain, "Volumetric gain: graph | unknown")
+  cmd->add_option("--planner-config", o->planner_config,
+                  "Planner, gain and hull YAML (configs/planner/); defaults: DSVP indoor")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--gain", o->gain, "Volumetric gain: graph | unknown (overrides the file)")
       ->check(CLI::IsMember({"graph", "unknown"}));
   cmd->add_option("--floor", o->floor,
                   "Unobserved floor: frontier (strict) | assume_level (DSVP-like)")
@@ -80,11 +85,15 @@ Command addPlanCommand(CLI::App& app) {
     planners::installClassifier(si, classifier);
     si->setup();
 
-    gain::GainConfig gain_config;
-    gain_config.method = gain::parseGainMethod(o->gain);
+    config::PlannerFile file;
+    if (!o->planner_config.empty()) file = config::loadPlannerFile(o->planner_config);
+    if (!o->gain.empty()) file.gain.method = gain::parseGainMethod(o->gain);
     auto ranker = std::make_shared<planners::GainRanker>(
-        std::make_shared<gain::ExplorationRanker>(map, gain_config));
+        std::make_shared<gain::ExplorationRanker>(map, file.gain, file.hull));
     planners::ExplorationRRG planner(si);
+    if (!planner.params().setParams(file.planner_params, /*ignoreUnknown=*/false)) {
+      throw ConfigError(o->planner_config + ": planner: unknown or malformed parameter");
+    }
     planner.setRanker(ranker);
     planner.setSeed(o->seed);
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -120,7 +129,7 @@ Command addPlanCommand(CLI::App& app) {
     std::printf("failures:         %zu occupied, %zu unknown, %zu beyond window\n", labels[1],
                 labels[2], labels[3]);
     std::printf("gain (%s):     hull %zu vertices, best node %d, score %.3f, gain %.2f m^3\n",
-                o->gain.c_str(), r.hull_vertices, r.best, r.best_score,
+                gain::toString(file.gain.method), r.hull_vertices, r.best, r.best_score,
                 r.best >= 0 ? r.volumetric_gain[r.best] : 0.0);
     std::printf(
         "time (ms):        planning %.1f (last ranking: hull %.2f, gain %.2f, score %.2f)\n",
