@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 
 # The shared benchmark scenario: the default world and a LiDAR-made map snapshot.
 add_library(gg_bench_scenarios STATIC map_snapshot.cpp)
-target_link_libraries(gg_bench_scenarios PUBLIC gg::config gg::sensor)
+target_link_libraries(gg_bench_scenarios PUBLIC gg::config gg::sensor benchmark::benchmark)
 target_include_directories(gg_bench_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gg_bench_scenarios PRIVATE
                            GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")

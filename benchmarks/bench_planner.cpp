@@ -139,15 +139,7 @@ void BM_SplitNearestOf200(benchmark::State& state) {
 }
 BENCHMARK(BM_SplitNearestOf200);
 
-void BM_SplitClassifyMotion1m(benchmark::State& state) {
-  const bench::MapSnapshot& s = bench::MapSnapshot::get();
-  const auto motions = s.motions1m(1024);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& m = motions[i++ & 1023];
-    benchmark::DoNotOptimize(s.classifier->classifyMotion(m.first, m.second));
-  }
-}
+void BM_SplitClassifyMotion1m(benchmark::State& state) { bench::classifyMotionLoop(state); }
 BENCHMARK(BM_SplitClassifyMotion1m);
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include <benchmark/benchmark.h>
+
 #include "gg/common/types.h"
 #include "gg/map/occupancy_map.h"
 #include "gg/map/state_classifier.h"
@@ -32,6 +34,18 @@ struct MapSnapshot {
  private:
   MapSnapshot();
 };
+
+/// The motion-classification workload (1 m motions on the snapshot), registered both as a
+/// foundation benchmark and as the classification share of the planner's cost split.
+inline void classifyMotionLoop(benchmark::State& state) {
+  const MapSnapshot& s = MapSnapshot::get();
+  const auto motions = s.motions1m(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& m = motions[i++ & 1023];
+    benchmark::DoNotOptimize(s.classifier->classifyMotion(m.first, m.second));
+  }
+}
 
 }  // namespace gg::bench
 
