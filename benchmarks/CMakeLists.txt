@@ -1,5 +1,22 @@
 find_package(benchmark REQUIRED)
 
+# gg_add_benchmark(<name> SOURCES ... DEPS ... SMOKE_FILTER <regex>): a Google Benchmark
+# executable, plus (with tests) a ctest smoke run of the benchmarks matching SMOKE_FILTER that
+# keeps it compiling and running; the smoke run measures nothing. tests/ is on the include path
+# because some benchmarks share generators and oracles with the tests.
+function(gg_add_benchmark name)
+  cmake_parse_arguments(ARG "" "SMOKE_FILTER" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+  gg_set_target_properties(${name})
+  if(GG_BUILD_TESTS)
+    add_test(NAME ${name}_smoke
+             COMMAND ${name} --benchmark_min_time=0.01 "--benchmark_filter=${ARG_SMOKE_FILTER}")
+    set_tests_properties(${name}_smoke PROPERTIES LABELS smoke TIMEOUT 300)
+  endif()
+endfunction()
+
 # The shared benchmark scenario: the default world and a LiDAR-made map snapshot.
 add_library(gg_bench_scenarios STATIC map_snapshot.cpp)
 target_link_libraries(gg_bench_scenarios PUBLIC gg::config gg::sensor benchmark::benchmark)
@@ -8,16 +25,8 @@ target_compile_definitions(gg_bench_scenarios PRIVATE
                            GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 gg_set_target_properties(gg_bench_scenarios)
 
-add_executable(bench_foundation bench_foundation.cpp)
-target_link_libraries(bench_foundation PRIVATE gg_bench_scenarios benchmark::benchmark)
-gg_set_target_properties(bench_foundation)
-
-# A smoke run keeps the benchmarks compiling and running; it measures nothing.
-if(GG_BUILD_TESTS)
-  add_test(NAME bench_foundation_smoke
-           COMMAND bench_foundation --benchmark_min_time=0.01 --benchmark_filter=ClassifyState)
-  set_tests_properties(bench_foundation_smoke PROPERTIES LABELS smoke TIMEOUT 300)
-endif()
+gg_add_benchmark(bench_foundation SOURCES bench_foundation.cpp DEPS gg_bench_scenarios
+                 SMOKE_FILTER ClassifyState)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake OPTIONAL)
