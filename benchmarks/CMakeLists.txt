@@ -13,7 +13,9 @@ function(gg_add_benchmark name)
   if(GG_BUILD_TESTS)
     add_test(NAME ${name}_smoke
              COMMAND ${name} --benchmark_min_time=0.01 "--benchmark_filter=${ARG_SMOKE_FILTER}")
-    set_tests_properties(${name}_smoke PROPERTIES LABELS smoke TIMEOUT 300)
+    # A filter that matches nothing exits 0; the message makes such a smoke run fail.
+    set_tests_properties(${name}_smoke PROPERTIES LABELS smoke TIMEOUT 300
+                         FAIL_REGULAR_EXPRESSION "Failed to match any benchmarks")
   endif()
 endfunction()
 
