@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "commands.h"
 #include "plan_picture.h"
@@ -128,8 +129,9 @@ Command addPlanCommand(CLI::App& app) {
                 tree.nodes.size(), tree.edges.size());
     std::printf("failures:         %zu occupied, %zu unknown, %zu beyond window\n", labels[1],
                 labels[2], labels[3]);
-    std::printf("gain (%s):     hull %zu vertices, best node %d, score %.3f, gain %.2f m^3\n",
-                gain::toString(file.gain.method), r.hull_vertices, r.best, r.best_score,
+    const std::string gain_label = std::string("gain (") + gain::toString(file.gain.method) + "):";
+    std::printf("%-18shull %zu vertices, best node %d, score %.3f, gain %.2f m^3\n",
+                gain_label.c_str(), r.hull_vertices, r.best, r.best_score,
                 r.best >= 0 ? r.volumetric_gain[r.best] : 0.0);
     std::printf(
         "time (ms):        planning %.1f (last ranking: hull %.2f, gain %.2f, score %.2f)\n",
