@@ -119,6 +119,20 @@ void report(benchmark::State& state, const std::vector<gain::GainValue>& g) {
   state.counters["failures"] = static_cast<double>(s.tree.failures.size());
 }
 
+// Times prepare() plus evaluate() of every viewpoint per iteration: the same loop for every
+// volumetric gain, through the one GainEvaluator interface.
+std::vector<gain::GainValue> timeEvaluator(benchmark::State& state, gain::GainEvaluator& g,
+                                           const gain::GainContext& ctx,
+                                           const std::vector<Vec3>& viewpoints) {
+  std::vector<gain::GainValue> out(viewpoints.size());
+  for (auto _ : state) {
+    g.prepare(ctx);
+    for (std::size_t i = 0; i < viewpoints.size(); ++i) out[i] = g.evaluate(viewpoints[i]);
+    benchmark::DoNotOptimize(out.data());
+  }
+  return out;
+}
+
 // prepare() (raster) plus all 300 viewpoints, per iteration.
 void BM_GraphGainFast(benchmark::State& state) {
   const GainScenario& s = GainScenario::get();
@@ -128,12 +142,7 @@ void BM_GraphGainFast(benchmark::State& state) {
   gain::GainContext ctx;
   ctx.hull = &s.hull;
   ctx.window = s.window;
-  std::vector<gain::GainValue> out(s.viewpoints.size());
-  for (auto _ : state) {
-    g.prepare(ctx);
-    for (std::size_t i = 0; i < s.viewpoints.size(); ++i) out[i] = g.evaluate(s.viewpoints[i]);
-    benchmark::DoNotOptimize(out.data());
-  }
+  const std::vector<gain::GainValue> out = timeEvaluator(state, g, ctx, s.viewpoints);
   // The same viewpoints through the oracle, once: the benchmark refuses to report a fast path
   // that is not identical.
   for (std::size_t i = 0; i < s.viewpoints.size(); ++i) {
@@ -177,12 +186,7 @@ void BM_UnknownGain(benchmark::State& state) {
   gain::UnknownGain g(*bench::MapSnapshot::get().map, c);
   gain::GainContext ctx;
   ctx.window = s.window;
-  std::vector<gain::GainValue> out(s.viewpoints.size());
-  for (auto _ : state) {
-    g.prepare(ctx);
-    for (std::size_t i = 0; i < s.viewpoints.size(); ++i) out[i] = g.evaluate(s.viewpoints[i]);
-    benchmark::DoNotOptimize(out.data());
-  }
+  const std::vector<gain::GainValue> out = timeEvaluator(state, g, ctx, s.viewpoints);
   report(state, out);
 }
 BENCHMARK(BM_UnknownGain)->Unit(benchmark::kMillisecond);
