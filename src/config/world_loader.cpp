@@ -106,7 +106,8 @@ std::unique_ptr<octomap::OcTree> readOctree(const std::string& path) {
 }
 
 world::GroundTruth fromFile(const std::string& path, const std::string& name, bool unknown_opaque,
-                            bool solid, double mesh_res, const Pose2& start, double probe_z) {
+                            bool solid, double mesh_res, const Pose2& start,
+                            std::optional<double> probe_z) {
   const std::string ext = extensionOf(path);
   if (isOctree(ext)) {
     const auto tree = readOctree(path);
@@ -143,6 +144,7 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
   spec.start.x = start.number("x");
   spec.start.y = start.number("y");
   spec.start.yaw = start.number("yaw", 0.0);
+  if (start.has("probe_z")) spec.start_probe_z = start.number("probe_z");
   start.finish();
   if (top.has("floor")) {
     YamlMap f = top.map("floor");
@@ -188,8 +190,11 @@ world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& o) {
   if (ext == ".yaml" || ext == ".yml") {
     world::WorldSpec spec = loadWorldSpec(path);
     if (o.start) spec.start = *o.start;
+    if (o.start_probe_z) spec.start_probe_z = o.start_probe_z;
     if (spec.source_file.empty()) return world::buildWorld(spec);
-    const double probe = o.start_probe_z.value_or(spec.floor_height + 0.75);
+    // A source file carries no start height: without a probe the start stands on the lowest
+    // standable surface of its column (analyzeFloor).
+    const std::optional<double> probe = o.start_probe_z ? o.start_probe_z : spec.start_probe_z;
     return fromFile(spec.source_file, spec.name, spec.source_unknown_is_occupied, spec.source_solid,
                     o.mesh_resolution.value_or(spec.resolution), spec.start, probe);
   }
@@ -197,7 +202,7 @@ world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& o) {
     throw ConfigError(path + ": an octree or mesh file carries no start pose; pass one (--start)");
   }
   return fromFile(path, fs::path(path).stem().string(), true, false, mesh_res, *o.start,
-                  o.start_probe_z.value_or(0.75));
+                  o.start_probe_z);
 }
 
 }  // namespace gg::config

@@ -1,11 +1,16 @@
 #include "gg/map/occupancy_map.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <octomap/AbstractOcTree.h>
 
 #include "gg/common/error.h"
+#include "gg/map/ground_level.h"
 
 namespace gg::map {
 namespace {
@@ -18,12 +23,69 @@ void applyConfig(octomap::OcTree& tree, const MapConfig& c) {
   tree.setOccupancyThres(c.occupancy_threshold);
 }
 
+// OctoMap's keys are 16 bit: coordToKeyChecked accepts [-32768, 32768) cells around the origin.
+constexpr double kKeyHalfRange = 32768.0;
+
+std::string formatVec(const Vec3& v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return os.str();
+}
+
 }  // namespace
 
-OccupancyMap::OccupancyMap(const MapConfig& config) : config_(config) {
+OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : config_(config) {
   config_.validate();
-  tree_ = std::make_shared<octomap::OcTree>(config_.resolution);
+  if (!frame_origin.allFinite()) {
+    throw ConfigError("map: frame origin " + formatVec(frame_origin) + " is not finite");
+  }
+  const double res = config_.resolution;
+  origin_ = ((frame_origin / res).array().round() * res).matrix();
+  tree_ = std::make_shared<octomap::OcTree>(res);
   applyConfig(*tree_, config_);
+}
+
+double OccupancyMap::addressableHalfExtent() const {
+  // One cell of margin keeps float rounding at the range's edge out of the checked conversion.
+  return (kKeyHalfRange - 1.0) * config_.resolution;
+}
+
+bool OccupancyMap::addressable(const Vec3& world) const {
+  const Vec3 l = toLocal(world);
+  return l.allFinite() && l.cwiseAbs().maxCoeff() < addressableHalfExtent();
+}
+
+double OccupancyMap::groundLevel(double surface_z) const {
+  return gg::map::groundLevel(surface_z, config_.resolution, origin_.z());
+}
+
+Vec3 chooseFrameOrigin(const Aabb& bounds, const MapConfig& config) {
+  config.validate();
+  if (!bounds.min.allFinite() || !bounds.max.allFinite()) {
+    throw InputError("world bounds " + formatVec(bounds.min) + " - " + formatVec(bounds.max) +
+                     " are not finite");
+  }
+  const double res = config.resolution;
+  const double limit = (kKeyHalfRange - 1.0) * res;
+  // Rays carve free space up to the insertion range beyond the robot, and OctoMap drops a whole
+  // ray whose end it cannot address, so the box is grown by that range (plus a cell).
+  const double margin = config.max_range + res;
+  const Vec3 lo = bounds.min.array() - margin, hi = bounds.max.array() + margin;
+  if (lo.cwiseAbs().maxCoeff() < limit && hi.cwiseAbs().maxCoeff() < limit) return Vec3::Zero();
+  const Vec3 centre = 0.5 * (bounds.min + bounds.max);
+  const Vec3 origin = ((centre / res).array().round() * res).matrix();
+  const Vec3 half = ((hi - origin).cwiseAbs()).cwiseMax((lo - origin).cwiseAbs());
+  if (half.maxCoeff() >= limit) {
+    std::ostringstream os;
+    os << "world bounds " << formatVec(bounds.min) << " - " << formatVec(bounds.max) << " span "
+       << formatVec(bounds.max - bounds.min) << " m; with the " << margin
+       << " m sensor margin the map needs +-" << half.maxCoeff()
+       << " m around its frame origin, beyond OctoMap's key range of +-" << limit << " m at " << res
+       << " m resolution (use a coarser resolution or a smaller world)";
+    throw InputError(os.str());
+  }
+  return origin;
 }
 
 OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
@@ -59,12 +121,16 @@ OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
 void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origin) {
   octomap::Pointcloud& cloud = scratch_;
   cloud.clear();
-  for (const Vec3& p : points) {
+  // Converted to the map frame in double precision first, so that far coordinates keep their
+  // centimetres when OctoMap narrows them to float.
+  for (const Vec3& w : points) {
+    const Vec3 p = toLocal(w);
     cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
                     static_cast<float>(p.z()));
   }
-  const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
-                           static_cast<float>(origin.z()));
+  const Vec3 lo = toLocal(origin);
+  const octomap::point3d o(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
+                           static_cast<float>(lo.z()));
   // Lazy evaluation with discretisation is 1.6-2x faster; inner nodes must then be refreshed,
   // or FCL, which prunes its descent on inner values, would not see the new obstacles.
   tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true, /*discretize=*/true);
@@ -73,7 +139,8 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
 }
 
 void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state) {
-  for (const Vec3& p : points) {
+  for (const Vec3& w : points) {
+    const Vec3 p = toLocal(w);
     octomap::OcTreeKey key;
     if (!tree_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) continue;
     if (state == CellState::kUnknown) {
@@ -88,7 +155,8 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state) {
   ++revision_;
 }
 
-CellState OccupancyMap::cellState(const Vec3& p) const {
+CellState OccupancyMap::cellState(const Vec3& w) const {
+  const Vec3 p = toLocal(w);
   octomap::OcTreeKey key;
   if (!tree_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) return CellState::kUnknown;
   return cellState(key);
@@ -100,9 +168,10 @@ CellState OccupancyMap::cellState(const octomap::OcTreeKey& key) const {
   return tree_->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree;
 }
 
-KnownVolume OccupancyMap::knownVolume(const Aabb& box) const {
+KnownVolume OccupancyMap::knownVolume(const Aabb& world_box) const {
   KnownVolume v;
   if (tree_->size() == 0) return v;
+  const Aabb box{toLocal(world_box.min), toLocal(world_box.max)};
   const octomap::point3d lo(static_cast<float>(box.min.x()), static_cast<float>(box.min.y()),
                             static_cast<float>(box.min.z()));
   const octomap::point3d hi(static_cast<float>(box.max.x()), static_cast<float>(box.max.y()),
@@ -123,6 +192,43 @@ KnownVolume OccupancyMap::knownVolume(const Aabb& box) const {
     }
   }
   return v;
+}
+
+bool writeOctreeFile(const octomap::OcTree& tree, const Vec3& frame_origin,
+                     const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string tmp = path + ".tmp";
+  const std::string frame = path + ".frame.yaml";
+  const bool world_frame = frame_origin.isZero();
+  std::error_code ec;
+  if (!tree.writeBinaryConst(tmp)) {
+    fs::remove(tmp, ec);
+    throw InputError(path + ": cannot write the octree (check the folder and free space)");
+  }
+  if (world_frame) {
+    fs::remove(frame, ec);
+  } else {
+    const std::string frame_tmp = frame + ".tmp";
+    {
+      std::ofstream f(frame_tmp);
+      f.precision(17);
+      f << "# " << fs::path(path).filename().string()
+        << " is in a local frame (OctoMap's keys cannot hold these world coordinates):\n"
+        << "# add frame_origin to its coordinates to get world coordinates.\n"
+        << "frame_origin: [" << frame_origin.x() << ", " << frame_origin.y() << ", "
+        << frame_origin.z() << "]\n";
+      if (!f.flush()) throw InputError(frame + ": cannot write the frame file");
+    }
+    fs::rename(frame_tmp, frame, ec);
+    if (ec) throw InputError(frame + ": cannot rename into place: " + ec.message());
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) throw InputError(path + ": cannot rename into place: " + ec.message());
+  return world_frame;
+}
+
+bool OccupancyMap::writeBinary(const std::string& path) const {
+  return writeOctreeFile(*tree_, origin_, path);
 }
 
 }  // namespace gg::map

@@ -1,35 +1,40 @@
 #include "gg/map/robot_footprint.h"
 
-#include <algorithm>
-#include <cmath>
 #include <vector>
+
+#include "footprint_cells.h"
 
 namespace gg::map {
 
+Vec3 standingSensorPosition(const OccupancyMap& map, const RobotConfig& robot, double x, double y,
+                            double surface_z) {
+  return Vec3(x, y, map.groundLevel(surface_z) + robot.sensor_height);
+}
+
 void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot,
                           const Vec3& sensor_position) {
+  const octomap::OcTree& tree = *map.octree();
   const double res = map.resolution();
-  const double r = robot.footprintRadius();
-  const double ground = sensor_position.z() - robot.sensor_height;
-  const double top = sensor_position.z() + robot.observed_half_height;
+  // The quantised ground (idempotent, so a sensor placed by standingSensorPosition or a planner
+  // state gives the same cells), in the map frame like every key computation below.
+  const double ground = map.groundLevel(sensor_position.z() - robot.sensor_height);
+  const Vec3 local = map.toLocal(Vec3(sensor_position.x(), sensor_position.y(), ground));
+  const double sensor_z = local.z() + robot.sensor_height;
+  // The floor voxel is the one whose top face is the ground; the body voxels run from the one
+  // above it to the top of the classifier's slab around the sensor (the same key arithmetic).
+  const octomap::key_type kz_floor = tree.coordToKey(local.z() - 0.5 * res);
+  const octomap::key_type kz_top = tree.coordToKey(sensor_z + robot.observed_half_height);
   std::vector<Vec3> floor, body;
-  const auto first = [&](double v) { return (std::floor(v / res) + 0.5) * res; };
-  for (double x = first(sensor_position.x() - r); x < sensor_position.x() + r + 0.5 * res;
-       x += res) {
-    for (double y = first(sensor_position.y() - r); y < sensor_position.y() + r + 0.5 * res;
-         y += res) {
-      // The same cells the classifier examines: those whose square meets the footprint disc.
-      const double dx = std::max(0.0, std::abs(x - sensor_position.x()) - 0.5 * res);
-      const double dy = std::max(0.0, std::abs(y - sensor_position.y()) - 0.5 * res);
-      if (dx * dx + dy * dy > r * r) continue;
-      // The floor cell is the one just below the ground surface.
-      floor.emplace_back(x, y, ground - 0.5 * res);
-      // Every cell that overlaps [ground, top], so the classifier's slab is covered.
-      for (double z = first(ground + 0.5 * res); z < top + 0.5 * res; z += res) {
-        body.emplace_back(x, y, z);
-      }
-    }
-  }
+  detail::forEachFootprintColumn(
+      tree, local.x(), local.y(), robot.footprintRadius(),
+      [&](octomap::key_type kx, octomap::key_type ky) {
+        const double cx = tree.keyToCoord(kx), cy = tree.keyToCoord(ky);
+        floor.push_back(map.toWorld(Vec3(cx, cy, tree.keyToCoord(kz_floor))));
+        for (int kz = kz_floor + 1; kz <= static_cast<int>(kz_top); ++kz) {
+          body.push_back(
+              map.toWorld(Vec3(cx, cy, tree.keyToCoord(static_cast<octomap::key_type>(kz)))));
+        }
+      });
   map.setCells(body, CellState::kFree);
   map.setCells(floor, CellState::kOccupied);
 }

@@ -2,20 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "footprint_cells.h"
 
 #include "gg/common/config_checks.h"
 
 namespace gg::map {
-namespace {
-
-// Squared distance from a point to an axis-aligned square cell given by its centre.
-double squaredDistanceToCell(double x, double y, double cx, double cy, double half) {
-  const double dx = std::max(0.0, std::abs(x - cx) - half);
-  const double dy = std::max(0.0, std::abs(y - cy) - half);
-  return dx * dx + dy * dy;
-}
-
-}  // namespace
 
 const char* toString(StateClass c) {
   switch (c) {
@@ -29,6 +22,82 @@ const char* toString(StateClass c) {
       return "outside_window";
   }
   return "invalid";
+}
+
+const char* toString(StateReason r) {
+  switch (r) {
+    case StateReason::kNone:
+      return "none";
+    case StateReason::kOutsideWindow:
+      return "outside_window";
+    case StateReason::kNotAddressable:
+      return "not_addressable";
+    case StateReason::kDrop:
+      return "drop";
+    case StateReason::kStep:
+      return "step";
+    case StateReason::kRoughTerrain:
+      return "rough_terrain";
+    case StateReason::kBodyCollision:
+      return "body_collision";
+    case StateReason::kFloorUnobserved:
+      return "floor_unobserved";
+    case StateReason::kSlabUnobserved:
+      return "slab_unobserved";
+  }
+  return "invalid";
+}
+
+std::string describe(const StateResult& r, const RobotConfig& robot) {
+  char buf[256];
+  const char* state = toString(r.state);
+  switch (r.reason) {
+    case StateReason::kNone:
+      std::snprintf(buf, sizeof buf, "%s", state);
+      break;
+    case StateReason::kOutsideWindow:
+      std::snprintf(buf, sizeof buf, "outside the planning window");
+      break;
+    case StateReason::kNotAddressable:
+      std::snprintf(buf, sizeof buf, "%s: not finite or outside the map's addressable range",
+                    state);
+      break;
+    case StateReason::kDrop:
+      std::snprintf(buf, sizeof buf,
+                    "%s: untraversable drop (a footprint column is observed free more than "
+                    "%.2f m below the ground)",
+                    state, robot.max_step);
+      break;
+    case StateReason::kStep:
+      std::snprintf(buf, sizeof buf,
+                    "%s: untraversable step of %.2f m (limit %.2f m) from the reference ground",
+                    state, r.step_m, robot.max_step);
+      break;
+    case StateReason::kRoughTerrain:
+      std::snprintf(buf, sizeof buf,
+                    "%s: untraversable terrain: ground heights under the footprint spread by "
+                    "%.2f m, a slope of %.1f deg (limits %.2f m, %.1f deg)",
+                    state, r.step_m, r.slope_deg, robot.max_step, robot.max_slope_deg);
+      break;
+    case StateReason::kBodyCollision:
+      std::snprintf(buf, sizeof buf,
+                    "%s: body collision with a known obstacle (body centre at (%.2f, %.2f, %.2f))",
+                    state, r.body_center.x(), r.body_center.y(), r.body_center.z());
+      break;
+    case StateReason::kFloorUnobserved:
+      std::snprintf(buf, sizeof buf,
+                    "%s: unobserved: the floor under the footprint is not observed (fewer than "
+                    "%.0f %% of its columns)",
+                    state, 100.0 * robot.min_floor_support);
+      break;
+    case StateReason::kSlabUnobserved:
+      std::snprintf(buf, sizeof buf,
+                    "%s: unobserved: unknown cells in the +-%.2f m slab around the sensor at z = "
+                    "%.2f",
+                    state, robot.observed_half_height, r.position.z());
+      break;
+  }
+  return buf;
 }
 
 bool Window::contains(double x, double y) const {
@@ -51,104 +120,112 @@ void StateClassifier::setMotionStep(double step) {
 
 StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double ref) const {
   const octomap::OcTree& tree = *map_.octree();
-  const double res = map_.resolution();
-  const double half = 0.5 * res;
-  const double r = robot_.footprintRadius();
+  const double half = 0.5 * map_.resolution();
   const double reach = robot_.max_step + tolerance_;
-  const octomap::key_type kx0 = tree.coordToKey(x - r), kx1 = tree.coordToKey(x + r);
-  const octomap::key_type ky0 = tree.coordToKey(y - r), ky1 = tree.coordToKey(y + r);
   const octomap::key_type kz_top = tree.coordToKey(ref + reach);
   const octomap::key_type kz_bottom = tree.coordToKey(ref - reach);
   int columns = 0, grounded = 0;
+  bool drop = false;
   double lo = 1e300, hi = -1e300;
-  for (octomap::key_type kx = kx0; kx <= kx1; ++kx) {
-    const double cx = tree.keyToCoord(kx);
-    for (octomap::key_type ky = ky0; ky <= ky1; ++ky) {
-      const double cy = tree.keyToCoord(ky);
-      if (squaredDistanceToCell(x, y, cx, cy, half) > r * r) continue;
-      ++columns;
-      bool saw_unknown = false, found = false;
-      for (int kz = kz_top; kz >= static_cast<int>(kz_bottom); --kz) {
-        const auto key = octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(kz));
-        const CellState s = map_.cellState(key);
-        if (s == CellState::kOccupied) {
-          const double top = tree.keyToCoord(static_cast<octomap::key_type>(kz)) + half;
-          lo = std::min(lo, top);
-          hi = std::max(hi, top);
-          found = true;
-          break;
+  detail::forEachFootprintColumn(
+      tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
+        if (drop) return;
+        ++columns;
+        bool saw_unknown = false;
+        for (int kz = kz_top; kz >= static_cast<int>(kz_bottom); --kz) {
+          const auto key = octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(kz));
+          const CellState s = map_.cellState(key);
+          if (s == CellState::kOccupied) {
+            // The ground is the top face of the highest occupied voxel: the quantised ground of
+            // ground_level.h, which insertRobotFootprint and the sensor placement also use.
+            const double top = tree.keyToCoord(static_cast<octomap::key_type>(kz)) + half;
+            lo = std::min(lo, top);
+            hi = std::max(hi, top);
+            ++grounded;
+            return;
+          }
+          // Unknown cells above the floor do not hide an observed floor below them (the LiDAR's
+          // blind zone near the robot), so the search goes on.
+          saw_unknown = saw_unknown || s == CellState::kUnknown;
         }
-        // Unknown cells above the floor do not hide an observed floor below them (the LiDAR's
-        // blind zone near the robot), so the search goes on.
-        saw_unknown = saw_unknown || s == CellState::kUnknown;
-      }
-      if (found) {
-        ++grounded;
-      } else if (!saw_unknown) {
         // Observed free down to below the step limit: a ditch or a drop, a negative obstacle.
-        return {StateClass::kOccupied, ref};
-      }
-    }
-  }
+        if (!saw_unknown) drop = true;
+      });
+  if (drop) return {StateClass::kOccupied, ref, StateReason::kDrop, 0.0};
   const int needed = std::max(1, static_cast<int>(std::ceil(robot_.min_floor_support * columns)));
   if (grounded < needed) {
     if (robot_.unobserved_floor == RobotConfig::UnobservedFloor::kFrontier) {
-      return {StateClass::kUnknown, grounded > 0 ? hi : ref};
+      return {StateClass::kUnknown, grounded > 0 ? hi : ref, StateReason::kFloorUnobserved, 0.0};
     }
     // DSVP-style optimism: unobserved floor is level with the observed part, or the reference.
-    if (grounded == 0) return {StateClass::kFree, ref};
+    if (grounded == 0) return {StateClass::kFree, ref, StateReason::kNone, 0.0};
   }
-  if (robot_.terrainTooRough(hi - lo, tolerance_)) return {StateClass::kOccupied, hi};
-  if (std::abs(hi - ref) > reach) return {StateClass::kOccupied, hi};
-  return {StateClass::kFree, hi};
+  if (robot_.terrainTooRough(hi - lo, tolerance_)) {
+    return {StateClass::kOccupied, hi, StateReason::kRoughTerrain, hi - lo};
+  }
+  if (std::abs(hi - ref) > reach) return {StateClass::kOccupied, hi, StateReason::kStep, hi - ref};
+  return {StateClass::kFree, hi, StateReason::kNone, 0.0};
 }
 
 bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
   const octomap::OcTree& tree = *map_.octree();
-  const double half = 0.5 * map_.resolution();
-  const double r = robot_.footprintRadius();
-  const octomap::key_type kx0 = tree.coordToKey(x - r), kx1 = tree.coordToKey(x + r);
-  const octomap::key_type ky0 = tree.coordToKey(y - r), ky1 = tree.coordToKey(y + r);
   const octomap::key_type kz0 = tree.coordToKey(sensor_z - robot_.observed_half_height);
   const octomap::key_type kz1 = tree.coordToKey(sensor_z + robot_.observed_half_height);
-  for (octomap::key_type kx = kx0; kx <= kx1; ++kx) {
-    const double cx = tree.keyToCoord(kx);
-    for (octomap::key_type ky = ky0; ky <= ky1; ++ky) {
-      if (squaredDistanceToCell(x, y, cx, tree.keyToCoord(ky), half) > r * r) continue;
-      for (octomap::key_type kz = kz0; kz <= kz1; ++kz) {
-        if (map_.cellState(octomap::OcTreeKey(kx, ky, kz)) == CellState::kUnknown) return false;
-      }
-    }
-  }
-  return true;
+  bool observed = true;
+  detail::forEachFootprintColumn(
+      tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
+        for (octomap::key_type kz = kz0; observed && kz <= kz1; ++kz) {
+          observed = map_.cellState(octomap::OcTreeKey(kx, ky, kz)) != CellState::kUnknown;
+        }
+      });
+  return observed;
 }
 
 StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z, double yaw) const {
   StateResult out;
   out.ground_z = ref_ground_z;
   out.position = Vec3(x, y, ref_ground_z + robot_.sensor_height);
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(ref_ground_z)) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(ref_ground_z) ||
+      !map_.addressable(out.position)) {
     out.state = StateClass::kOccupied;
+    out.reason = StateReason::kNotAddressable;
     return out;
   }
   if (window_ && !window_->contains(x, y)) {
     out.state = StateClass::kOutsideWindow;
+    out.reason = StateReason::kOutsideWindow;
     return out;
   }
-  const Terrain terrain = terrainAt(x, y, ref_ground_z);
-  out.ground_z = terrain.ground_z;
-  out.position.z() = terrain.ground_z + robot_.sensor_height;
+  // Every octree query below is in the map frame; results go back to world coordinates.
+  const Vec3& o = map_.frameOrigin();
+  const double lx = x - o.x(), ly = y - o.y();
+  const Terrain terrain = terrainAt(lx, ly, ref_ground_z - o.z());
+  out.ground_z = terrain.ground_z + o.z();
+  out.position.z() = out.ground_z + robot_.sensor_height;
   if (terrain.state == StateClass::kOccupied) {
     out.state = StateClass::kOccupied;
+    out.reason = terrain.reason;
+    out.step_m = terrain.step;
+    if (terrain.reason == StateReason::kRoughTerrain) {
+      out.slope_deg = std::atan2(terrain.step, 2.0 * robot_.footprintRadius()) * 180.0 / M_PI;
+    }
     return out;
   }
-  const Vec3 body(x, y, terrain.ground_z + robot_.ground_clearance + 0.5 * robot_.body_height);
-  if (collision_.collides(body, yaw)) {
+  const double body_z = terrain.ground_z + robot_.ground_clearance + 0.5 * robot_.body_height;
+  if (collision_.collides(Vec3(lx, ly, body_z), yaw)) {
     out.state = StateClass::kOccupied;
+    out.reason = StateReason::kBodyCollision;
+    out.body_center = Vec3(x, y, body_z + o.z());
     return out;
   }
-  if (terrain.state == StateClass::kUnknown || !slabObserved(x, y, out.position.z())) {
+  if (terrain.state == StateClass::kUnknown) {
     out.state = StateClass::kUnknown;
+    out.reason = terrain.reason;
+    return out;
+  }
+  if (!slabObserved(lx, ly, terrain.ground_z + robot_.sensor_height)) {
+    out.state = StateClass::kUnknown;
+    out.reason = StateReason::kSlabUnobserved;
     return out;
   }
   out.state = StateClass::kFree;

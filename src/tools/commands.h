@@ -13,6 +13,14 @@ namespace gg::tools {
 /// A subcommand's body; it returns the process exit code.
 using Command = std::function<int()>;
 
+/// Exit codes of every graphgain command (documented in the README).
+constexpr int kExitOk = 0;
+/// Bad input: a missing or corrupt file, an invalid key or value, a start outside the world or
+/// not standable in the ground truth.
+constexpr int kExitBadInput = 2;
+/// Nothing to plan: the start is not valid in the robot's map, or no viewpoint was found.
+constexpr int kExitNothingToPlan = 3;
+
 /// Options shared by the commands that load a world.
 struct WorldOptions {
   std::string config;

@@ -26,5 +26,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "graphgain %s: error: %s\n", name.c_str(), e.what());
   }
-  return 2;
+  return gg::tools::kExitBadInput;
 }

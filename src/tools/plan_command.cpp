@@ -15,6 +15,7 @@
 #include "gg/config/planner_loader.h"
 #include "gg/gain/gain_config.h"
 #include "gg/map/robot_footprint.h"
+#include "gg/map/state_classifier.h"
 #include "gg/planners/classifying_motion_validator.h"
 #include "gg/planners/exploration_goal.h"
 #include "gg/planners/exploration_rrg.h"
@@ -62,9 +63,11 @@ Command addPlanCommand(CLI::App& app) {
       robot.unobserved_floor = map::RobotConfig::UnobservedFloor::kAssumeLevel;
     }
     const world::FloorAnalysis floor = world::analyzeFloor(truth, robot);
-    const Vec3 sensor(truth.start().x, truth.start().y, floor.start_ground_z + robot.sensor_height);
-
-    map::OccupancyMap map{map::MapConfig()};
+    // The map works in a frame around the world's centre when the world is far from the origin.
+    map::OccupancyMap map(map::MapConfig(),
+                          map::chooseFrameOrigin(truth.bounds(), map::MapConfig()));
+    const Vec3 sensor = map::standingSensorPosition(map, robot, truth.start().x, truth.start().y,
+                                                    floor.start_ground_z);
     sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());
     sensor::Scan scan;
     for (int i = 0; i < o->scans; ++i) {
@@ -73,6 +76,15 @@ Command addPlanCommand(CLI::App& app) {
     }
     map::insertRobotFootprint(map, robot, sensor);
     auto classifier = std::make_shared<map::StateClassifier>(map, robot);
+    const map::StateResult start_state = classifier->classify(sensor, truth.start().yaw);
+    if (start_state.state != map::StateClass::kFree) {
+      std::fprintf(stderr,
+                   "graphgain plan: nothing to plan: the start (%.2f, %.2f, %.2f) is not valid "
+                   "in the robot's map after %d scans and its footprint: %s\n",
+                   sensor.x(), sensor.y(), sensor.z(), o->scans,
+                   map::describe(start_state, robot).c_str());
+      return kExitNothingToPlan;
+    }
 
     auto space = std::make_shared<ob::RealVectorStateSpace>(3);
     const Aabb b = truth.bounds();
@@ -112,8 +124,11 @@ Command addPlanCommand(CLI::App& app) {
     const gain::RankingResult& r = ranker->lastResult();
     std::size_t labels[4] = {0, 0, 0, 0};
     for (const ExpansionFailure& f : tree.failures) ++labels[static_cast<int>(f.label)];
+    // Only an exact solution leads to a viewpoint (a node with a positive score); the picture
+    // draws that path and nothing else, so picture and printout always agree.
     std::vector<Vec3> path;
-    if (const auto p = pdef->getSolutionPath()) {
+    const bool found = status == ob::PlannerStatus::EXACT_SOLUTION && r.best >= 0;
+    if (const auto p = found ? pdef->getSolutionPath() : nullptr) {
       for (const ob::State* s : p->as<ompl::geometric::PathGeometric>()->getStates()) {
         const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
         path.emplace_back(v[0], v[1], v[2]);
@@ -123,20 +138,33 @@ Command addPlanCommand(CLI::App& app) {
     const std::string png = (std::filesystem::path(o->out) / "plan.png").string();
     io::writePng(png, drawPlan(map, tree, ranker->ranker().lastHull(), path,
                                planner.getWindowHalfX() + 1.0, 20.0));
-    std::printf("world:            %s, start (%.2f, %.2f), %d scans, floor policy %s\n",
-                truth.name().c_str(), sensor.x(), sensor.y(), o->scans, o->floor.c_str());
+    std::printf("world:            %s, start (%.2f, %.2f, %.2f), %d scans, floor policy %s\n",
+                truth.name().c_str(), sensor.x(), sensor.y(), sensor.z(), o->scans,
+                o->floor.c_str());
     std::printf("planner:          %s, %zu graph states, %zu edges\n", status.asString().c_str(),
                 tree.nodes.size(), tree.edges.size());
     std::printf("failures:         %zu occupied, %zu unknown, %zu beyond window\n", labels[1],
                 labels[2], labels[3]);
     const std::string gain_label = std::string("gain (") + gain::toString(file.gain.method) + "):";
-    std::printf("%-18shull %zu vertices, best node %d, score %.3f, gain %.2f m^3\n",
-                gain_label.c_str(), r.hull_vertices, r.best, r.best_score,
-                r.best >= 0 ? r.volumetric_gain[r.best] : 0.0);
+    if (r.best >= 0) {
+      std::printf("%-18shull %zu vertices, best node %d, score %.3f, gain %.2f m^3\n",
+                  gain_label.c_str(), r.hull_vertices, r.best, r.best_score,
+                  r.volumetric_gain[r.best]);
+    } else {
+      std::printf("%-18shull %zu vertices, no node with a positive score\n", gain_label.c_str(),
+                  r.hull_vertices);
+    }
     std::printf(
         "time (ms):        planning %.1f (last ranking: hull %.2f, gain %.2f, score %.2f)\n",
         plan_ms, r.timings.hull_ms, r.timings.gain_ms, r.timings.score_ms);
     std::printf("wrote:            %s\n", png.c_str());
+    if (!found) {
+      std::fprintf(stderr,
+                   "graphgain plan: nothing to plan: no viewpoint with a positive score among %zu "
+                   "graph states (%s)\n",
+                   tree.nodes.size(), status.asString().c_str());
+      return kExitNothingToPlan;
+    }
     return 0;
   };
 }

@@ -10,6 +10,7 @@
 
 #include "gg/common/error.h"
 #include "gg/map/occupancy_map.h"
+#include "gg/map/robot_footprint.h"
 #include "gg/map/state_classifier.h"
 #include "gg/sensor/simulated_lidar.h"
 #include "gg/world/reachability.h"
@@ -31,8 +32,10 @@ Command addScanCommand(CLI::App& app) {
     const world::GroundTruth truth = config::loadWorld(opts->config, opts->overrides(*cmd));
     const map::RobotConfig robot;
     const world::FloorAnalysis floor = world::analyzeFloor(truth, robot);
-    const Vec3 sensor(truth.start().x, truth.start().y, floor.start_ground_z + robot.sensor_height);
-    map::OccupancyMap map{map::MapConfig()};
+    map::OccupancyMap map(map::MapConfig(),
+                          map::chooseFrameOrigin(truth.bounds(), map::MapConfig()));
+    const Vec3 sensor = map::standingSensorPosition(map, robot, truth.start().x, truth.start().y,
+                                                    floor.start_ground_z);
     sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());
     sensor::Scan scan;
     std::vector<double> ms;
@@ -50,14 +53,14 @@ Command addScanCommand(CLI::App& app) {
     for (double dx = -10.0; dx <= 10.0; dx += 0.5) {
       for (double dy = -10.0; dy <= 10.0; dy += 0.5) {
         ++counts[static_cast<int>(
-            classifier.classifyAt(sensor.x() + dx, sensor.y() + dy, floor.start_ground_z).state)];
+            classifier
+                .classifyAt(sensor.x() + dx, sensor.y() + dy, sensor.z() - robot.sensor_height)
+                .state)];
       }
     }
     std::filesystem::create_directories(*out);
     const std::string path = (std::filesystem::path(*out) / "map.bt").string();
-    const std::string tmp = path + ".tmp";
-    if (!map.octree()->writeBinary(tmp)) throw InputError(path + ": write failed");
-    std::filesystem::rename(tmp, path);
+    const bool world_frame = map.writeBinary(path);
     std::printf("scans:            %d x %zu rays from (%.2f, %.2f, %.2f)\n", *scans,
                 scan.points.size(), sensor.x(), sensor.y(), sensor.z());
     std::printf("scan+insert (ms): median %.2f, max %.2f\n", ms[ms.size() / 2], ms.back());
@@ -65,7 +68,8 @@ Command addScanCommand(CLI::App& app) {
                 v.occupied);
     std::printf("states (0.5 m grid, 20 x 20 m): free %d, occupied %d, unknown %d\n", counts[0],
                 counts[1], counts[2]);
-    std::printf("wrote:            %s\n", path.c_str());
+    std::printf("wrote:            %s%s\n", path.c_str(),
+                world_frame ? "" : " (in the map frame: see map.bt.frame.yaml)");
     return 0;
   };
 }

@@ -18,8 +18,9 @@ void WorldOptions::add(CLI::App& app) {
       ->check(CLI::ExistingFile);
   app.add_option("--start", start, "Start pose 'x,y[,yaw]' (overrides the world's)");
   app.add_option("--probe-z", probe_z,
-                 "Height at or above the start's floor and below anything "
-                 "above it, for worlds from files (default 0.75)");
+                 "Height at or above the start's floor and below anything above it, to pick a "
+                 "storey (default: the lowest standable surface of the start column for files, "
+                 "floor + 0.75 for YAML worlds)");
   app.add_option("--mesh-resolution", mesh_resolution, "Voxel size for mesh files (m)")
       ->check(CLI::PositiveNumber);
 }
@@ -80,8 +81,9 @@ Command addWorldCommand(CLI::App& app) {
     std::printf("resolution (m):   %.3f (%d x %d x %d cells, %zu occupied, %zu unknown)\n",
                 truth.resolution(), d.x(), d.y(), d.z(), truth.grid().count(CellState::kOccupied),
                 truth.grid().count(CellState::kUnknown));
-    std::printf("start:            x %.2f  y %.2f  yaw %.3f  ground z %.2f\n", truth.start().x,
-                truth.start().y, truth.start().yaw, floor.start_ground_z);
+    std::printf("start:            x %.2f  y %.2f  yaw %.3f  ground z %.2f (%s)\n", truth.start().x,
+                truth.start().y, truth.start().yaw, floor.start_ground_z,
+                floor.start_ground_source.c_str());
     std::printf("reachable floor:  %.2f m^2 (%zu cells)\n", floor.reachable_area_m2,
                 floor.reachable_cells);
     std::printf("time (ms):        load %.0f, flood fill %.0f\n", ms(t0, t1), ms(t1, t2));

@@ -6,17 +6,28 @@
 #include <octomap/OcTree.h>
 
 #include "gg/common/error.h"
+#include "gg/map/occupancy_map.h"
 
 namespace gg::world {
 
-GroundTruth::GroundTruth(std::string name, DenseGrid grid, const Pose2& start, double start_probe_z)
+GroundTruth::GroundTruth(std::string name, DenseGrid grid, const Pose2& start,
+                         std::optional<double> start_probe_z)
     : name_(std::move(name)),
       grid_(std::move(grid)),
       start_(start),
       start_probe_z_(start_probe_z) {}
 
+Vec3 GroundTruth::frameOrigin() const {
+  map::MapConfig c;
+  c.resolution = grid_.resolution();
+  c.max_range = grid_.resolution();  // the ground truth is never scanned into: no ray margin
+  return map::chooseFrameOrigin(bounds(), c);
+}
+
 std::shared_ptr<octomap::OcTree> GroundTruth::toOctree() const {
   auto tree = std::make_shared<octomap::OcTree>(grid_.resolution());
+  const Vec3 frame = frameOrigin();
+  const Index3 shift = (frame / grid_.resolution()).array().round().cast<int>().matrix();
   const float occupied = tree->getClampingThresMaxLog();
   const Index3& d = grid_.dims();
   constexpr int kKeyOffset = 32768;  // octomap's tree_max_val at the default depth of 16
@@ -25,7 +36,7 @@ std::shared_ptr<octomap::OcTree> GroundTruth::toOctree() const {
       for (int i = 0; i < d.x(); ++i) {
         const Index3 l(i, j, k);
         if (grid_.at(l) != CellState::kOccupied) continue;
-        const Index3 g = grid_.origin() + l + Index3::Constant(kKeyOffset);
+        const Index3 g = grid_.origin() - shift + l + Index3::Constant(kKeyOffset);
         tree->setNodeValue(octomap::OcTreeKey(g.x(), g.y(), g.z()), occupied, /*lazy_eval=*/true);
       }
     }
@@ -36,24 +47,12 @@ std::shared_ptr<octomap::OcTree> GroundTruth::toOctree() const {
 }
 
 void GroundTruth::writeOctree(const std::string& path) const {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError(path + ": cannot open for writing");
-    if (!toOctree()->writeBinary(out) || !out.flush()) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot move the finished file into place");
-  }
+  map::writeOctreeFile(*toOctree(), frameOrigin(), path);
 }
 
 GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_occupied,
                                   const std::string& name, const Pose2& start,
-                                  double start_probe_z) {
+                                  std::optional<double> start_probe_z) {
   if (tree.size() == 0) throw InputError(name + ": the octree is empty");
   double x0, y0, z0, x1, y1, z1;
   tree.getMetricMin(x0, y0, z0);

@@ -1,9 +1,11 @@
 #include "gg/world/reachability.h"
 
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "gg/common/error.h"
 
@@ -41,28 +43,82 @@ class FloorSearch {
   }
 
   // Ground of the robot standing at column (i, j), or NaN when it cannot stand there.
-  double standAt(int i, int j, double ref) const {
+  double standAt(int i, int j, double ref) const { return stand(i, j, ref, nullptr).ground; }
+
+  // The robot standing at column (i, j) with its ground searched near ref; `why` (when given)
+  // receives the reason it cannot, so the flood fill's hot path formats nothing.
+  struct Stand {
+    double ground = kNo;
+    std::string why;  // empty when standable
+  };
+  Stand stand(int i, int j, double ref) const {
+    Stand out;
+    out.ground = stand(i, j, ref, &out.why).ground;
+    return out;
+  }
+  Stand stand(int i, int j, double ref, std::string* why) const {
+    Stand out;
+    char buf[200];
+    const auto fail = [&](const char* text) {
+      if (why != nullptr) *why = text;
+      return out;
+    };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& [di, dj] : footprint_) {
       const int fi = i + di, fj = j + dj;
-      if (fi < 0 || fj < 0 || fi >= grid_.dims().x() || fj >= grid_.dims().y()) return kNo;
+      if (fi < 0 || fj < 0 || fi >= grid_.dims().x() || fj >= grid_.dims().y()) {
+        return fail("the footprint reaches beyond the world's edge");
+      }
       const double g = columnGround(fi, fj, ref);
-      if (!std::isfinite(g)) return kNo;
+      if (!std::isfinite(g)) {
+        if (why == nullptr) return out;
+        const Vec3 c = grid_.cellCenter(Index3(fi, fj, 0));
+        std::snprintf(buf, sizeof buf,
+                      std::isnan(g) ? "untraversable: drop, no floor within %.2f m of z = %.2f "
+                                      "under the footprint at (%.2f, %.2f)"
+                                    : "untraversable: a step or wall higher than %.2f m above "
+                                      "z = %.2f under the footprint at (%.2f, %.2f)",
+                      robot_.max_step + tol_, ref, c.x(), c.y());
+        return fail(buf);
+      }
       lo = std::min(lo, g);
       hi = std::max(hi, g);
     }
-    if (robot_.terrainTooRough(hi - lo, tol_) || std::abs(hi - ref) > robot_.max_step + tol_) {
-      return kNo;
+    if (robot_.terrainTooRough(hi - lo, tol_)) {
+      if (why == nullptr) return out;
+      const double slope =
+          std::atan2(std::max(0.0, hi - lo - tol_), 2.0 * robot_.footprintRadius()) * 180.0 / M_PI;
+      std::snprintf(buf, sizeof buf,
+                    "untraversable: the ground under the footprint spans a step of %.2f m, a "
+                    "slope of %.1f deg (limits %.2f m, %.1f deg)",
+                    hi - lo, slope, robot_.max_step, robot_.max_slope_deg);
+      return fail(buf);
+    }
+    if (std::abs(hi - ref) > robot_.max_step + tol_) {
+      if (why == nullptr) return out;
+      std::snprintf(buf, sizeof buf, "untraversable: a step of %.2f m (limit %.2f m)", hi - ref,
+                    robot_.max_step);
+      return fail(buf);
     }
     const double z0 = hi + robot_.ground_clearance, z1 = z0 + robot_.body_height;
     const int k0 = grid_.globalIndex(Vec3(0, 0, z0 + 1e-9)).z() - grid_.origin().z();
     const int k1 = grid_.globalIndex(Vec3(0, 0, z1 - 1e-9)).z() - grid_.origin().z();
     for (const auto& [di, dj] : footprint_) {
       for (int k = k0; k <= k1; ++k) {
-        if (solid(grid_.atOr(Index3(i + di, j + dj, k), CellState::kFree))) return kNo;
+        const Index3 l(i + di, j + dj, k);
+        if (solid(grid_.atOr(l, CellState::kFree))) {
+          if (why == nullptr) return out;
+          const Vec3 c = grid_.cellCenter(l);
+          std::snprintf(buf, sizeof buf,
+                        "body collision: the body overlaps a %s cell at (%.2f, %.2f, %.2f)",
+                        grid_.at(l) == CellState::kUnknown ? "never-observed (opaque)" : "solid",
+                        c.x(), c.y(), c.z());
+          return fail(buf);
+        }
       }
     }
-    return hi;
+    out.ground = hi;
+    return out;
   }
 
   static constexpr double kNo = std::numeric_limits<double>::quiet_NaN();
@@ -92,36 +148,82 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
   const Pose2& s = truth.start();
   std::ostringstream where;
   where << "world.start (" << s.x << ", " << s.y << ")";
-  const auto start = grid.localIndex(Vec3(s.x, s.y, truth.startProbeZ()));
-  if (!start) {
-    const Aabb b = grid.bounds();
+  const Aabb b = grid.bounds();
+  const auto column = grid.localIndex(Vec3(s.x, s.y, 0.5 * (b.min.z() + b.max.z())));
+  if (!column) {
     std::ostringstream os;
     os << where.str() << " is outside the world bounds [" << b.min.x() << ", " << b.max.x()
-       << "] x [" << b.min.y() << ", " << b.max.y() << "] x [" << b.min.z() << ", " << b.max.z()
-       << "]";
+       << "] x [" << b.min.y() << ", " << b.max.y() << "]";
     throw ConfigError(os.str());
   }
-  // The start's ground: the first solid surface below the probe height in the start column.
-  double start_ground = std::numeric_limits<double>::quiet_NaN();
-  if (solid(grid.at(*start))) {
-    throw ConfigError(where.str() + " is inside an obstacle at the sensor height");
-  }
-  for (int k = start->z(); k >= 0; --k) {
-    if (solid(grid.at(Index3(start->x(), start->y(), k)))) {
-      start_ground = grid.cellMin(Index3(start->x(), start->y(), k)).z() + res;
-      break;
-    }
-  }
-  if (!std::isfinite(start_ground)) throw ConfigError(where.str() + " has no floor below it");
-  out.start_ground_z = start_ground;
-
+  const int si = column->x(), sj = column->y();
   FloorSearch search(grid, robot);
-  const double g0 = search.standAt(start->x(), start->y(), start_ground);
-  if (!std::isfinite(g0)) {
-    throw ConfigError(where.str() +
-                      " is not standable: the robot's footprint overlaps an obstacle, a ditch or "
-                      "a step edge");
+  // The start's ground. With a probe height: the first surface below it (a chosen storey).
+  // Without one (real maps carry no start height): the lowest standable surface of the column.
+  double start_ground = std::numeric_limits<double>::quiet_NaN();
+  double g0 = start_ground;
+  if (const std::optional<double>& probe = truth.startProbeZ()) {
+    const auto start = grid.localIndex(Vec3(s.x, s.y, *probe));
+    if (!start) {
+      std::ostringstream os;
+      os << where.str() << ": the probe height z = " << *probe
+         << " is outside the world's z bounds [" << b.min.z() << ", " << b.max.z()
+         << "]; pass --probe-z with a height between the start's floor and anything above it";
+      throw ConfigError(os.str());
+    }
+    if (solid(grid.at(*start))) {
+      throw ConfigError(where.str() +
+                        " is inside an obstacle at the probe height z = " + std::to_string(*probe));
+    }
+    for (int k = start->z(); k >= 0; --k) {
+      if (solid(grid.at(Index3(si, sj, k)))) {
+        start_ground = grid.cellMin(Index3(si, sj, k)).z() + res;
+        break;
+      }
+    }
+    if (!std::isfinite(start_ground)) {
+      throw ConfigError(where.str() +
+                        " has no floor below the probe height z = " + std::to_string(*probe));
+    }
+    out.start_ground_source =
+        "the first surface below the probe height z = " + std::to_string(*probe);
+    const FloorSearch::Stand st = search.stand(si, sj, start_ground);
+    if (!std::isfinite(st.ground)) {
+      throw ConfigError(where.str() + " is not standable on the surface at z = " +
+                        std::to_string(start_ground) + ": " + st.why);
+    }
+    g0 = st.ground;
+  } else {
+    std::string first_why;
+    double first_surface = std::numeric_limits<double>::quiet_NaN();
+    int surfaces = 0;
+    for (int k = 0; k < grid.dims().z() && !std::isfinite(g0); ++k) {
+      const bool here = solid(grid.at(Index3(si, sj, k)));
+      const bool above = k + 1 < grid.dims().z() && solid(grid.at(Index3(si, sj, k + 1)));
+      if (!here || above) continue;
+      const double surface = grid.cellMin(Index3(si, sj, k)).z() + res;
+      ++surfaces;
+      const FloorSearch::Stand st = search.stand(si, sj, surface);
+      if (std::isfinite(st.ground)) {
+        start_ground = surface;
+        g0 = st.ground;
+      } else if (first_why.empty()) {
+        first_why = st.why;
+        first_surface = surface;
+      }
+    }
+    if (surfaces == 0)
+      throw ConfigError(where.str() + " has no floor: the column holds no surface");
+    if (!std::isfinite(g0)) {
+      throw ConfigError(where.str() + " has no standable surface in its column (" +
+                        std::to_string(surfaces) + " surfaces); the lowest, at z = " +
+                        std::to_string(first_surface) + ", is not standable: " + first_why);
+    }
+    out.start_ground_source = "the lowest standable surface of the start column (" +
+                              std::to_string(surfaces) +
+                              " surfaces below it or none; --probe-z picks another storey)";
   }
+  out.start_ground_z = start_ground;
 
   // Picture classes at the start's level.
   const double z_obst_lo = start_ground + robot.max_step + 0.5 * res;
@@ -141,9 +243,9 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
   }
 
   std::deque<std::pair<int, int>> queue;
-  out.reachable[out.index(start->x(), start->y())] = 1;
-  out.ground[out.index(start->x(), start->y())] = g0;
-  queue.emplace_back(start->x(), start->y());
+  out.reachable[out.index(si, sj)] = 1;
+  out.ground[out.index(si, sj)] = g0;
+  queue.emplace_back(si, sj);
   constexpr int kDi[4] = {-1, 1, 0, 0};
   constexpr int kDj[4] = {0, 0, -1, 1};
   while (!queue.empty()) {

@@ -185,7 +185,7 @@ GroundTruth buildWorld(const WorldSpec& spec) {
       });
     }
   }
-  return GroundTruth(spec.name, std::move(grid), spec.start, f + 0.75);
+  return GroundTruth(spec.name, std::move(grid), spec.start, spec.start_probe_z.value_or(f + 0.75));
 }
 
 }  // namespace gg::world

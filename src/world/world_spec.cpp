@@ -27,6 +27,7 @@ void WorldSpec::validate() const {
   c.finite("start.x", start.x);
   c.finite("start.y", start.y);
   c.finite("start.yaw", start.yaw);
+  if (start_probe_z) c.finite("start.probe_z", *start_probe_z);
   c.finite("floor.height", floor_height);
   c.positive("floor.thickness", floor_thickness);
   c.throwIfAny();

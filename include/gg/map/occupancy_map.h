@@ -23,6 +23,14 @@ struct KnownVolume {
 
 /// The robot's belief: an octomap::OcTree configured from MapConfig.
 ///
+/// **Frames.** OctoMap addresses cells with 16-bit keys (+-32768 cells: +-9.8 km at 0.3 m) and
+/// float coordinates, so a map far from the origin (UTM coordinates, a building at 10 km) would
+/// silently drop every scan. The octree therefore lives in a *map frame*: world coordinates
+/// minus `frameOrigin()`, an integer multiple of the resolution chosen at load (see
+/// chooseFrameOrigin), so the cell grid in world coordinates is the same as with a zero origin.
+/// Every method of this class takes and returns world coordinates; only octree() and the key
+/// helpers are in the map frame. Code that walks the octree converts with toLocal()/toWorld().
+///
 /// The octree is held in a shared_ptr so that FCL can share it without copying (see
 /// RobotCollision). Thread safety: const queries may run concurrently with each other, never with
 /// a write (OctoMap's writes are not thread safe).
@@ -30,8 +38,10 @@ class OccupancyMap {
  public:
   using Config = MapConfig;
 
-  /// @throws ConfigError when the config is invalid.
-  explicit OccupancyMap(const MapConfig& config);
+  /// @param[in] frame_origin world position of the map frame's origin; it is rounded to the
+  ///            nearest multiple of the resolution on each axis.
+  /// @throws ConfigError when the config is invalid or the origin is not finite.
+  explicit OccupancyMap(const MapConfig& config, const Vec3& frame_origin = Vec3::Zero());
 
   /// Loads an octree file (.bt or .ot holding an OcTree) as the map; the file's resolution
   /// replaces config.resolution. @throws InputError naming the file and the problem.
@@ -39,7 +49,22 @@ class OccupancyMap {
 
   const MapConfig& config() const { return config_; }
   double resolution() const { return config_.resolution; }
+  /// The octree, in the map frame (see the class comment).
   const std::shared_ptr<octomap::OcTree>& octree() const { return tree_; }
+
+  /// World position of the map frame's origin (a multiple of the resolution).
+  const Vec3& frameOrigin() const { return origin_; }
+  Vec3 toLocal(const Vec3& world) const { return world - origin_; }
+  Vec3 toWorld(const Vec3& local) const { return local + origin_; }
+  /// Half extent (m) around the frame origin that the octree can address on every axis.
+  double addressableHalfExtent() const;
+  /// True when the octree can address the world point.
+  bool addressable(const Vec3& world) const;
+
+  /// The map's quantised ground for a floor surface at world height `surface_z`: the top face
+  /// of the voxel holding the surface (gg::map::groundLevel in ground_level.h, the one
+  /// definition of ground height shared by classifier, footprint, sensor placement and start).
+  double groundLevel(double surface_z) const;
 
   /// Integrates one scan (world-frame points, sensor origin). Points farther than max_range
   /// carve free space up to max_range and mark nothing occupied, so a simulated LiDAR reports a
@@ -57,15 +82,39 @@ class OccupancyMap {
   /// Known free and occupied volume inside the box, with pruned leaves clipped to the box.
   KnownVolume knownVolume(const Aabb& box) const;
 
+  /// Writes the octree as a .bt file; the file appears only when complete (temporary name +
+  /// rename). With a zero frame origin (every map that fits OctoMap's key range around the world
+  /// origin) the file is in world coordinates. A map in a shifted frame cannot be written in
+  /// world coordinates (the keys would overflow), so it is written in the map frame and
+  /// `<path>.frame.yaml` records the origin to add; any stale such file is removed otherwise.
+  /// @return true when the file is in world coordinates.
+  /// @throws InputError naming the path when it cannot be written.
+  bool writeBinary(const std::string& path) const;
+
   /// Monotonic counter that changes on every write, for caches keyed on the map content.
   std::uint64_t revision() const { return revision_; }
 
  private:
   MapConfig config_;
+  Vec3 origin_ = Vec3::Zero();
   std::shared_ptr<octomap::OcTree> tree_;
   octomap::Pointcloud scratch_;  // reused by insertScan so that scans do not allocate
   std::uint64_t revision_ = 0;
 };
+
+/// Writes an octree whose coordinates are world minus `frame_origin` as a .bt file (temporary
+/// name + rename, nothing left behind on failure). A non-zero origin is recorded in
+/// `<path>.frame.yaml`; with a zero origin a stale such file is removed.
+/// @return true when the file is in world coordinates (zero origin).
+/// @throws InputError naming the path when it cannot be written.
+bool writeOctreeFile(const octomap::OcTree& tree, const Vec3& frame_origin,
+                     const std::string& path);
+
+/// Chooses the map frame origin for a world: zero when the box, grown by the insertion range,
+/// fits OctoMap's key range around the world origin (so maps near the origin are unchanged),
+/// else the box centre rounded to a multiple of the resolution.
+/// @throws InputError naming the box's extent and the limit when it cannot fit even then.
+Vec3 chooseFrameOrigin(const Aabb& world_bounds, const MapConfig& config);
 
 }  // namespace gg::map
 

@@ -7,14 +7,23 @@
 
 namespace gg::map {
 
+/// The sensor position of a robot standing at (x, y) on a floor surface at world height
+/// `surface_z`: the map's quantised ground (OccupancyMap::groundLevel) plus the sensor height. The
+/// simulated robot mounts its LiDAR there and the planner's start state is this point, so robot
+/// pose, sensor origin and classifier agree on one ground (at most one voxel above the floor).
+Vec3 standingSensorPosition(const OccupancyMap& map, const RobotConfig& robot, double x, double y,
+                            double surface_z);
+
 /// Writes what a robot standing with its sensor at `sensor_position` knows without its LiDAR:
-/// the floor cells under its footprint are occupied (its wheels stand on them) and the cells from
-/// the ground up to the top of the observed slab are free (its body is there). The cells touched
-/// are those the classifier examines for this pose (squares meeting the footprint disc), so the
-/// robot's own state classifies as free on flat ground. The exploration loop calls this at every
-/// pose, as a ground robot's odometry and terrain contact provide this knowledge.
-void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot,
-                          const Vec3& sensor_position);
+/// the floor voxels under its footprint are occupied (its wheels stand on them) and the voxels from
+/// the ground up to the top of the observed slab are free (its body is there). The ground is the
+/// quantised ground of the sensor position's height minus sensor_height (so a true-floor height
+/// and a quantised one give the same cells); the cells touched are exactly those the classifier
+/// examines for this pose (squares meeting the footprint disc, the same key arithmetic), so the
+/// robot's own state classifies as free on flat ground at any floor height. The exploration loop
+/// calls this at every pose, as a ground robot's odometry and terrain contact provide this
+/// knowledge.
+void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot, const Vec3& sensor_position);
 
 }  // namespace gg::map
 

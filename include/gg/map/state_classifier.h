@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "gg/common/types.h"
 #include "gg/map/occupancy_map.h"
@@ -22,6 +23,22 @@ enum class StateClass : std::uint8_t {
 /// Human-readable name ("free", "occupied", "unknown", "outside_window").
 const char* toString(StateClass c);
 
+/// Which rule decided a state that is not free (kNone for a free state).
+enum class StateReason : std::uint8_t {
+  kNone,             ///< Free.
+  kOutsideWindow,    ///< Outside the planning window.
+  kNotAddressable,   ///< Not finite, or outside the map's addressable range.
+  kDrop,             ///< A footprint column is observed free below the step limit (a ditch).
+  kStep,             ///< The ground is higher or lower than the reference by more than a step.
+  kRoughTerrain,     ///< The footprint's ground heights spread beyond the step or slope limit.
+  kBodyCollision,    ///< The body overlaps a known occupied voxel.
+  kFloorUnobserved,  ///< Too few footprint columns have observed ground.
+  kSlabUnobserved    ///< A voxel of the slab around the sensor over the footprint is unknown.
+};
+
+/// Snake-case name of a reason ("body_collision", ...).
+const char* toString(StateReason r);
+
 /// Axis-aligned planning window in x and y around a centre (DSVP's sliding window).
 struct Window {
   Vec2 center = Vec2::Zero();
@@ -34,7 +51,18 @@ struct StateResult {
   StateClass state = StateClass::kUnknown;
   double ground_z = 0.0;         ///< Ground height under the footprint (reference if unknown).
   Vec3 position = Vec3::Zero();  ///< Sensor position: (x, y, ground_z + sensor_height).
+  StateReason reason = StateReason::kNone;  ///< The rule that decided a non-free state.
+  /// kStep: signed height of the step (m); kRoughTerrain: height spread under the footprint (m).
+  double step_m = 0.0;
+  /// kRoughTerrain: the slope across the footprint's diameter (degrees).
+  double slope_deg = 0.0;
+  /// kBodyCollision: the body centre that collides (world frame).
+  Vec3 body_center = Vec3::Zero();
 };
+
+/// One sentence saying why a state is what it is, e.g. "occupied: body collision with a known
+/// obstacle (body centre at (1.20, 3.00, 0.60))" or "occupied: untraversable step of 0.35 m".
+std::string describe(const StateResult& result, const RobotConfig& robot);
 
 /// Result of classifying a motion: the first failing sample and its class.
 struct MotionResult {
@@ -54,7 +82,8 @@ struct MotionResult {
 /// collision against known occupied cells = occupied; any unknown cell in the slab of
 /// +-observed_half_height around the sensor over the footprint = unknown; otherwise free.
 /// Occupied takes precedence over unknown. Half a voxel of height tolerance absorbs the map's
-/// height quantisation.
+/// height quantisation. The ground is the quantised ground of ground_level.h (the top face of the
+/// highest occupied voxel). Positions are world coordinates; the map frame is internal.
 ///
 /// Thread safety: every method is const and may run concurrently, as long as the map is not
 /// written meanwhile.
@@ -86,6 +115,8 @@ class StateClassifier {
   struct Terrain {
     StateClass state;
     double ground_z;
+    StateReason reason;
+    double step;  // kStep: signed step height; kRoughTerrain: spread
   };
   Terrain terrainAt(double x, double y, double ref_ground_z) const;
   bool slabObserved(double x, double y, double sensor_z) const;

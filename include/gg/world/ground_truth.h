@@ -2,6 +2,7 @@
 #define GG_WORLD_GROUND_TRUTH_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "gg/common/types.h"
@@ -21,19 +22,27 @@ class GroundTruth {
   GroundTruth() = default;
   /// @param[in] start_probe_z a height at or above the start's floor and below anything above
   ///            it (e.g. floor + sensor height); the start's ground is searched down from it.
-  GroundTruth(std::string name, DenseGrid grid, const Pose2& start, double start_probe_z);
+  ///            Without one (real maps carry no start height) the start stands on the lowest
+  ///            standable surface of its column (see analyzeFloor).
+  GroundTruth(std::string name, DenseGrid grid, const Pose2& start,
+              std::optional<double> start_probe_z);
 
   const std::string& name() const { return name_; }
   const DenseGrid& grid() const { return grid_; }
   const Pose2& start() const { return start_; }
-  double startProbeZ() const { return start_probe_z_; }
+  const std::optional<double>& startProbeZ() const { return start_probe_z_; }
   double resolution() const { return grid_.resolution(); }
   Aabb bounds() const { return grid_.bounds(); }
 
   /// An octree at the grid's resolution holding the occupied cells (free space is left
-  /// unknown, so reload such a file with unknown treated as free).
+  /// unknown, so reload such a file with unknown treated as free), in the frame of frameOrigin().
   std::shared_ptr<octomap::OcTree> toOctree() const;
-  /// Writes toOctree() as a .bt file; the file appears only once complete (temp + rename).
+  /// Origin of the frame toOctree() uses: zero when the world fits OctoMap's key range at the
+  /// grid's resolution, else the bounds' centre on the grid (map::chooseFrameOrigin).
+  Vec3 frameOrigin() const;
+  /// Writes toOctree() as a .bt file; the file appears only once complete (temp + rename). A
+  /// world beyond OctoMap's key range at the grid's resolution is written in a local frame (see
+  /// frameOrigin) and `<path>.frame.yaml` records the origin to add.
   /// @throws InputError naming the path when it cannot be written.
   void writeOctree(const std::string& path) const;
 
@@ -41,7 +50,7 @@ class GroundTruth {
   std::string name_;
   DenseGrid grid_;
   Pose2 start_;
-  double start_probe_z_ = 0.75;
+  std::optional<double> start_probe_z_;
 };
 
 /// Converts an OctoMap octree into a ground truth; pruned leaves are expanded into grid cells.
@@ -51,7 +60,7 @@ class GroundTruth {
 /// @throws InputError when the tree is empty.
 GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_occupied,
                                   const std::string& name, const Pose2& start,
-                                  double start_probe_z);
+                                  std::optional<double> start_probe_z);
 
 }  // namespace gg::world
 

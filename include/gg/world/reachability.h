@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "gg/map/robot_config.h"
@@ -22,8 +23,9 @@ struct FloorAnalysis {
   /// 1 where the robot's centre can be reached from the start with its whole footprint.
   std::vector<std::uint8_t> reachable;
   std::size_t reachable_cells = 0;
-  double reachable_area_m2 = 0.0;  ///< reachable_cells x resolution^2.
-  double start_ground_z = 0.0;
+  double reachable_area_m2 = 0.0;   ///< reachable_cells x resolution^2.
+  double start_ground_z = 0.0;      ///< The start's floor surface (top of its ground-truth cell).
+  std::string start_ground_source;  ///< How it was found (probe height or lowest surface).
 
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx + i; }
 };
@@ -39,8 +41,13 @@ struct FloorAnalysis {
 /// Each column's ground is searched within +-(max_step + tolerance) of the ground of the column
 /// the fill came from, so ramps are followed and steps are not climbed. The fill visits columns
 /// in a fixed order (breadth first, neighbours -x, +x, -y, +y), so results are deterministic.
-/// @throws ConfigError when the start is outside the world or not standable (inside an obstacle,
-///         over a ditch, on a step edge), naming the start coordinates.
+/// The start's ground: with GroundTruth::startProbeZ() the first surface below the probe height;
+/// without it (real maps carry no start height) the lowest standable surface of the start's
+/// column (a surface is the top of a solid cell with a non-solid cell above it).
+/// @throws ConfigError when the start is outside the world or not standable, naming the start
+///         coordinates and the precise reason: the body overlapping a solid cell (where), a step
+///         of h m or a slope of a degrees, a drop under the footprint, or a probe height outside
+///         the world's z bounds (naming them and --probe-z).
 FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& robot);
 
 }  // namespace gg::world

@@ -1,6 +1,7 @@
 #ifndef GG_WORLD_WORLD_SPEC_H_
 #define GG_WORLD_WORLD_SPEC_H_
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,10 @@ struct WorldSpec {
   double resolution = 0.1;  ///< Voxel size of the ground truth (m).
   Aabb bounds;              ///< World box; the floor covers its xy extent.
   Pose2 start;              ///< Robot start (ground contact centre and heading).
+  /// Height at or above the start's floor and below anything above it (YAML `start.probe_z`),
+  /// to start on a platform or another storey; default floor height + 0.75 m for primitive worlds
+  /// and the lowest standable surface of the start column for source files.
+  std::optional<double> start_probe_z;
   double floor_height = 0.0;
   double floor_thickness = 0.2;
   /// Ground truth from a file (.bt/.ot/.stl/.obj/.ply) instead of, or below, the primitives.
