@@ -37,4 +37,5 @@ hull:
   downsample_cell: 0.5
   max_edge_length: 1.2
   narrow_gap_length: 1.2
+  narrow_gap_measure: opening # opening | chain
   label_precedence: [occupied, beyond_window, unknown, successful]

@@ -27,7 +27,7 @@ LabeledPolygon buildHull(const std::vector<HullPoint>& points, const HullConfig&
   // snapSites returns sorted distinct sites, so triangulation ids are indices into `sites`.
   const Triangulation dt = delaunay(sites.points);
   LabeledPolygon polygon = makeLabeledPolygon(sites, chiShape(dt, config.max_edge_length));
-  filterNarrowGaps(polygon, config.narrow_gap_length);
+  filterNarrowGaps(polygon, config.narrow_gap_length, config.narrow_gap_measure);
   return polygon;
 }
 

@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "gg/common/config_checks.h"
+#include "gg/common/error.h"
 #include "gg/hull/site_point.h"
 
 namespace gg::hull {
@@ -13,6 +14,22 @@ std::array<int, 4> precedenceRanks(const LabelPrecedence& precedence) {
     ranks[static_cast<std::size_t>(precedence[i])] = static_cast<int>(precedence.size() - 1 - i);
   }
   return ranks;
+}
+
+const char* toString(NarrowGapMeasure m) {
+  switch (m) {
+    case NarrowGapMeasure::kOpening:
+      return "opening";
+    case NarrowGapMeasure::kChain:
+      return "chain";
+  }
+  return "invalid";
+}
+
+NarrowGapMeasure parseNarrowGapMeasure(const std::string& name) {
+  if (name == "opening") return NarrowGapMeasure::kOpening;
+  if (name == "chain") return NarrowGapMeasure::kChain;
+  throw ConfigError("hull.narrow_gap_measure ('" + name + "') must be one of: opening, chain");
 }
 
 HullConfig HullConfig::forRobotSize(double robot_size) {
@@ -30,6 +47,9 @@ void HullConfig::validate() const {
             "downsample_cell must be 0 (off) or >= 0.001 m");
   c.inRange("max_edge_length", max_edge_length, 1e-3, kMaxHullCoordinate);
   c.inRange("narrow_gap_length", narrow_gap_length, 0.0, kMaxHullCoordinate);
+  c.require(narrow_gap_measure == NarrowGapMeasure::kOpening ||
+                narrow_gap_measure == NarrowGapMeasure::kChain,
+            "narrow_gap_measure must be opening or chain");
   std::array<int, 4> seen{};
   bool in_range = true;
   for (PointLabel l : label_precedence) {
@@ -48,7 +68,8 @@ void HullConfig::validate() const {
 
 bool HullConfig::operator==(const HullConfig& o) const {
   return downsample_cell == o.downsample_cell && label_precedence == o.label_precedence &&
-         max_edge_length == o.max_edge_length && narrow_gap_length == o.narrow_gap_length;
+         max_edge_length == o.max_edge_length && narrow_gap_length == o.narrow_gap_length &&
+         narrow_gap_measure == o.narrow_gap_measure;
 }
 
 }  // namespace gg::hull

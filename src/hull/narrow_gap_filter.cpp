@@ -12,7 +12,7 @@ bool passableLabel(PointLabel l) {
 
 }  // namespace
 
-void filterNarrowGaps(LabeledPolygon& polygon, double narrow_gap_length) {
+void filterNarrowGaps(LabeledPolygon& polygon, double narrow_gap_length, NarrowGapMeasure measure) {
   const std::size_t n = polygon.vertices.size();
   assert(polygon.labels.size() == n);
   polygon.blocked.assign(n, 0);
@@ -32,17 +32,22 @@ void filterNarrowGaps(LabeledPolygon& polygon, double narrow_gap_length) {
     return;
   }
 
-  // Walk once around from the first delimiter; each time the next delimiter is reached, the
-  // chain walked since the previous one decides the run between them.
+  // Walk once around from the first delimiter; each time the next delimiter is reached, the run
+  // between it and the previous one is measured: the opening between the two, or the chain
+  // walked since the previous one.
   std::size_t prev = first_delimiter;
   double chain = 0.0;
   for (std::size_t step = 1; step <= n; ++step) {
     const std::size_t i = (first_delimiter + step) % n;
     chain += edge((i + n - 1) % n);
     if (passableLabel(polygon.labels[i])) continue;
-    // Vertices strictly between prev and i; n - 1 when i is prev (a single delimiter).
+    // Vertices strictly between prev and i; n - 1 when i is prev (a single delimiter, which
+    // leaves no opening to measure, so the chain decides under both rules).
     const std::size_t run = (i + n - prev - 1) % n;
-    if (run > 0 && chain < narrow_gap_length) {
+    const double length = measure == NarrowGapMeasure::kOpening && i != prev
+                              ? (polygon.vertices[i] - polygon.vertices[prev]).norm()
+                              : chain;
+    if (run > 0 && length < narrow_gap_length) {
       for (std::size_t k = 1; k <= run; ++k) polygon.blocked[(prev + k) % n] = 1;
     }
     prev = i;

@@ -38,6 +38,18 @@ TEST(PlannerLoaderTest, EveryShippedPlannerConfigLoadsAndAppliesToTheRealPlanner
       loadPlannerFile(std::string(GG_CONFIGS_DIR) + "/planner/dsvp_indoor_unknown_gain.yaml");
   EXPECT_EQ(unknown.gain.method, gain::GainMethod::kUnknown);
   EXPECT_EQ(unknown.hull.label_precedence[0], PointLabel::kOccupied);
+  EXPECT_EQ(unknown.hull.narrow_gap_measure, hull::NarrowGapMeasure::kOpening);
+}
+
+TEST(PlannerLoaderTest, NarrowGapMeasureIsReadStrictly) {
+  EXPECT_EQ(loadPlannerFile(writeTemp("chain.yaml", "hull: {narrow_gap_measure: chain}\n"))
+                .hull.narrow_gap_measure,
+            hull::NarrowGapMeasure::kChain);
+  EXPECT_EQ(loadPlannerFile(writeTemp("opening.yaml", "hull: {narrow_gap_measure: opening}\n"))
+                .hull.narrow_gap_measure,
+            hull::NarrowGapMeasure::kOpening);
+  EXPECT_EQ(loadPlannerFile(writeTemp("default.yaml", "hull: {}\n")).hull.narrow_gap_measure,
+            hull::NarrowGapMeasure::kOpening);
 }
 
 TEST(PlannerLoaderTest, BadKeysTypesAndValuesAreNamed) {
@@ -58,6 +70,8 @@ TEST(PlannerLoaderTest, BadKeysTypesAndValuesAreNamed) {
   expectError("gain: {ranking: {density_coeff: .nan}}\n", "gain.ranking.density_coeff");
   expectError("hull: {label_precedence: [occupied, unknown]}\n", "hull.label_precedence");
   expectError("hull: {max_edge_length: -1}\n", "max_edge_length");
+  expectError("hull: {narrow_gap_measure: widest}\n", "hull.narrow_gap_measure");
+  expectError("hull: {narrow_gap_measure: [chain]}\n", "hull.narrow_gap_measure");
   expectError("planner: {window_half_x: [1, 2]}\n", "planner.window_half_x");
   expectError("planer: {}\n", "planer: unknown key");
   // Unknown planner parameters are OMPL's to reject.

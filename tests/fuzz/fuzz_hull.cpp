@@ -1,9 +1,10 @@
 // libFuzzer target over the hull pipeline: arbitrary point sets, labels and parameters. Every
 // documented invariant is checked (support/hull_checks.h); a violation or an exception aborts.
 //
-// Input layout: byte 0 picks R, byte 1 the down-sampling cell, byte 2 the narrow-gap length,
-// byte 3 the label precedence (one of the 24 permutations), byte 4 the coordinate encoding; then
-// points, each a label byte followed by its coordinates in that encoding.
+// Input layout: byte 0 picks R, byte 1 the down-sampling cell, byte 2 the narrow-gap length
+// (b mod 5) and measure (opening when (b / 5) is even, chain otherwise), byte 3 the label
+// precedence (one of the 24 permutations), byte 4 the coordinate encoding; then points, each a
+// label byte followed by its coordinates in that encoding.
 
 #include <algorithm>
 #include <array>
@@ -87,7 +88,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   gg::hull::HullConfig config;
   config.max_edge_length = kLengths[r.read<std::uint8_t>() % kLengths.size()];
   config.downsample_cell = kCells[r.read<std::uint8_t>() % kCells.size()];
-  config.narrow_gap_length = kGaps[r.read<std::uint8_t>() % kGaps.size()];
+  const std::uint8_t gap = r.read<std::uint8_t>();
+  config.narrow_gap_length = kGaps[gap % kGaps.size()];
+  config.narrow_gap_measure = (gap / kGaps.size()) % 2 == 0 ? gg::hull::NarrowGapMeasure::kOpening
+                                                            : gg::hull::NarrowGapMeasure::kChain;
   const int permutation = r.read<std::uint8_t>() % 24;
   std::sort(config.label_precedence.begin(), config.label_precedence.end());
   for (int i = 0; i < permutation; ++i) {

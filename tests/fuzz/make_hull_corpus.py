@@ -13,8 +13,8 @@ def header(r_idx, cell_idx, gap_idx, perm, mode):
     return bytes([r_idx, cell_idx, gap_idx, perm, mode])
 
 
-def lattice_seed(keep, r_idx=3, cell_idx=3):
-    data = bytearray(header(r_idx, cell_idx, 2, 0, 0))
+def lattice_seed(keep, r_idx=3, cell_idx=3, gap_idx=2):
+    data = bytearray(header(r_idx, cell_idx, gap_idx, 0, 0))
     for i in range(0, 11):
         for j in range(0, 11):
             if keep(i, j):
@@ -37,6 +37,8 @@ def main():
     seeds["empty"] = header(3, 3, 2, 0, 0)
     seeds["notched_square"] = lattice_seed(lambda i, j: not (4 <= i <= 6 and j >= 6))
     seeds["l_shape"] = lattice_seed(lambda i, j: i <= 3 or j <= 3, cell_idx=0)
+    # gap_idx 7: the 1.2 m gap (7 mod 5) with the chain measure ((7 / 5) odd).
+    seeds["l_shape_chain"] = lattice_seed(lambda i, j: i <= 3 or j <= 3, cell_idx=0, gap_idx=7)
     seeds["collinear"] = mm_seed([(100 * k, -50 * k, k % 4) for k in range(20)])
     seeds["duplicates"] = mm_seed([(1000, 1000, k % 4) for k in range(12)] + [(2000, 1000, 0)])
     circle = [(x, y, (x + y) % 4) for x in range(-5, 6) for y in range(-5, 6) if x * x + y * y == 25]

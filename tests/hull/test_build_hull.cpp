@@ -62,6 +62,39 @@ TEST(BuildHullTest, DoorwayNarrowerThanTwoRobotSizesIsBlocked) {
   EXPECT_EQ(unknown, 3);
 }
 
+// The room with a 1.0 m doorway in its top wall between occupied points at x = 2.5 and 3.5,
+// through which the tree saw one unknown point 0.7 m beyond the wall line.
+ExplorationTree bulgingDoorRoom() {
+  ExplorationTree t = room(0.0);
+  t.failures.erase(std::remove_if(t.failures.begin(), t.failures.end(),
+                                  [](const ExpansionFailure& f) {
+                                    return f.position.x() == 3.0 && f.position.y() == 6.0;
+                                  }),
+                   t.failures.end());
+  addFailure(t, 3.0, 6.7, L::kUnknown);
+  return t;
+}
+
+TEST(BuildHullTest, NarrowGapMeasureIsSelectable) {
+  const ExplorationTree t = bulgingDoorRoom();
+  HullConfig chain;
+  chain.narrow_gap_measure = NarrowGapMeasure::kChain;
+  for (const HullConfig& c : {HullConfig(), chain}) {
+    const LabeledPolygon p = buildHull(t, c);
+    EXPECT_EQ(test::hullProblem(collectHullPoints(t), c, p), "");
+    const auto it = std::find(p.vertices.begin(), p.vertices.end(), Vec2(3.0, 6.7));
+    ASSERT_NE(it, p.vertices.end());
+    const auto i = static_cast<std::size_t>(it - p.vertices.begin());
+    // Flanked by the doorway's occupied posts: opening 1.0 m, chain 2 x 0.86 m.
+    EXPECT_EQ(p.vertices[(i + 1) % p.size()], Vec2(2.5, 6.0));
+    EXPECT_EQ(p.vertices[(i + p.size() - 1) % p.size()], Vec2(3.5, 6.0));
+    EXPECT_EQ(p.labels[i], L::kUnknown);
+    // The default (opening) closes the 1.0 m doorway; the chain rule keeps it open.
+    EXPECT_EQ(p.passable(i), c.narrow_gap_measure == NarrowGapMeasure::kChain)
+        << toString(c.narrow_gap_measure);
+  }
+}
+
 TEST(BuildHullTest, FullyWrappedTreeHasNoPassableVertex) {
   const LabeledPolygon p = buildHull(room(0.0), HullConfig());
   ASSERT_GE(p.size(), 3u);

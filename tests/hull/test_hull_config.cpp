@@ -14,6 +14,7 @@ TEST(HullConfigTest, DefaultsAreTwiceTheRobotDiameterAndValid) {
   EXPECT_DOUBLE_EQ(c.downsample_cell, 0.5);
   EXPECT_DOUBLE_EQ(c.max_edge_length, 1.2);
   EXPECT_DOUBLE_EQ(c.narrow_gap_length, 1.2);
+  EXPECT_EQ(c.narrow_gap_measure, NarrowGapMeasure::kOpening);
   const LabelPrecedence expected = {PointLabel::kOccupied, PointLabel::kBeyondWindow,
                                     PointLabel::kUnknown, PointLabel::kSuccessful};
   EXPECT_EQ(c.label_precedence, expected);
@@ -49,6 +50,33 @@ TEST(HullConfigTest, RejectsBadValuesNamingTheKey) {
   c = HullConfig();
   c.max_edge_length = 2e6;
   EXPECT_THROW(c.validate(), ConfigError);
+}
+
+TEST(HullConfigTest, NarrowGapMeasureParsesStrictlyAndTakesPartInEquality) {
+  EXPECT_EQ(parseNarrowGapMeasure("opening"), NarrowGapMeasure::kOpening);
+  EXPECT_EQ(parseNarrowGapMeasure("chain"), NarrowGapMeasure::kChain);
+  EXPECT_STREQ(toString(NarrowGapMeasure::kOpening), "opening");
+  EXPECT_STREQ(toString(NarrowGapMeasure::kChain), "chain");
+  for (const char* bad : {"Opening", "", "perimeter", "chain "}) {
+    try {
+      parseNarrowGapMeasure(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("hull.narrow_gap_measure"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("opening, chain"), std::string::npos);
+    }
+  }
+  HullConfig c;
+  c.narrow_gap_measure = NarrowGapMeasure::kChain;
+  EXPECT_NE(c, HullConfig());
+  EXPECT_NO_THROW(c.validate());
+  c.narrow_gap_measure = static_cast<NarrowGapMeasure>(5);
+  try {
+    c.validate();
+    ADD_FAILURE() << "accepted a measure outside the enum";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("hull: narrow_gap_measure"), std::string::npos);
+  }
 }
 
 TEST(HullConfigTest, ZeroCellAndZeroGapAreValidSwitches) {

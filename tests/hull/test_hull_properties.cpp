@@ -33,6 +33,7 @@ TEST(HullPropertyTest, InvariantsHoldOnRandomRrtPointSets) {
     c.max_edge_length = lengths[rng() % lengths.size()];
     c.downsample_cell = cells[rng() % cells.size()];
     c.narrow_gap_length = gaps[rng() % gaps.size()];
+    c.narrow_gap_measure = trial % 2 == 0 ? NarrowGapMeasure::kOpening : NarrowGapMeasure::kChain;
     std::shuffle(c.label_precedence.begin(), c.label_precedence.end(), rng);
 
     std::vector<HullPoint> points = collectHullPoints(tree);

@@ -112,33 +112,40 @@ inline std::vector<SitePoint> toSites(const hull::LabeledPolygon& polygon) {
 }
 
 /// Naive reference of the narrow-gap rule (narrow_gap_filter.h): for every passable vertex, walk
-/// to the delimiters on both sides and sum the chain. O(n²).
+/// to the obstacle vertices on both sides and measure between them: their straight distance
+/// (opening, when there are two distinct ones) or the chain summed edge by edge. O(n²).
 inline std::vector<std::uint8_t> naiveNarrowGapFlags(const std::vector<Vec2>& v,
                                                      const std::vector<PointLabel>& labels,
-                                                     double gap) {
+                                                     double gap, hull::NarrowGapMeasure measure) {
   const std::size_t n = v.size();
   std::vector<std::uint8_t> flags(n, 0);
   const auto passable = [&](std::size_t i) {
     return labels[i] == PointLabel::kSuccessful || labels[i] == PointLabel::kUnknown;
   };
   const auto edge = [&](std::size_t i) { return (v[(i + 1) % n] - v[i]).norm(); };
-  const bool any_delimiter = std::any_of(labels.begin(), labels.end(), [](PointLabel l) {
+  const auto obstacles = std::count_if(labels.begin(), labels.end(), [](PointLabel l) {
     return l != PointLabel::kSuccessful && l != PointLabel::kUnknown;
   });
   for (std::size_t i = 0; i < n; ++i) {
     if (!passable(i)) continue;
     double length = 0.0;
-    if (!any_delimiter) {
+    if (obstacles == 0) {
       for (std::size_t k = 0; k < n; ++k) length += edge(k);
     } else {
       std::size_t b = i;
       while (passable(b)) b = (b + n - 1) % n;
-      // Chain from delimiter b forward to the next delimiter.
-      std::size_t k = b;
-      do {
-        length += edge(k);
-        k = (k + 1) % n;
-      } while (passable(k));
+      std::size_t f = i;
+      while (passable(f)) f = (f + 1) % n;
+      if (measure == hull::NarrowGapMeasure::kOpening && obstacles >= 2) {
+        length = (v[f] - v[b]).norm();
+      } else {
+        // Chain from obstacle vertex b forward to the next one.
+        std::size_t k = b;
+        do {
+          length += edge(k);
+          k = (k + 1) % n;
+        } while (passable(k));
+      }
     }
     flags[i] = length < gap ? 1 : 0;
   }
@@ -238,8 +245,8 @@ inline std::string hullProblem(const std::vector<hull::HullPoint>& points,
     }
   }
 
-  const std::vector<std::uint8_t> flags =
-      naiveNarrowGapFlags(polygon.vertices, polygon.labels, config.narrow_gap_length);
+  const std::vector<std::uint8_t> flags = naiveNarrowGapFlags(
+      polygon.vertices, polygon.labels, config.narrow_gap_length, config.narrow_gap_measure);
   if (flags != polygon.blocked) return "blocked flags differ from the naive narrow-gap rule";
   return "";
 }

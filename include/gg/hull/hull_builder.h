@@ -15,7 +15,7 @@ namespace gg::hull {
 /// Steps, each exposed for testing: collectHullPoints() (V_ch = nodes + failure records, in 2-D),
 /// downsample(), snapSites() (integer millimetres, duplicates merged by label precedence),
 /// delaunay(), chiShape() with R = `config.max_edge_length`, then filterNarrowGaps() with
-/// `config.narrow_gap_length`.
+/// `config.narrow_gap_length` and `config.narrow_gap_measure`.
 ///
 /// The result's vertices are the hull's sites in metres (each is a down-sampled input point
 /// rounded to the millimetre), counter-clockwise from the lexicographically smallest vertex, with

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 
 #include "gg/common/exploration_tree.h"
 
@@ -25,6 +26,23 @@ inline int labelRank(const std::array<int, 4>& ranks, PointLabel label) {
   return v < ranks.size() ? ranks[v] : -1;
 }
 
+/// How the narrow-gap filter measures a run of passable hull vertices (YAML
+/// `hull.narrow_gap_measure`); see narrow_gap_filter.h.
+enum class NarrowGapMeasure {
+  /// "opening" (default): the straight distance between the two obstacle vertices that flank the
+  /// run, i.e. the width of the doorway the robot would pass through.
+  kOpening,
+  /// "chain": the length of the polygon chain between those two vertices (the run's edges plus
+  /// the two edges joining it to them), an upper bound on the opening.
+  kChain
+};
+
+/// Name of a measure ("opening", "chain").
+const char* toString(NarrowGapMeasure m);
+/// Parses a measure name. @throws gg::ConfigError naming `hull.narrow_gap_measure` and the
+/// accepted values.
+NarrowGapMeasure parseNarrowGapMeasure(const std::string& name);
+
 /// Parameters of the concave hull P_ch (the paper's §III: V_ch, chi-shape, narrow-gap filter).
 ///
 /// "Robot size" in the paper is taken as the robot's diameter: the foundation's default robot is
@@ -41,17 +59,21 @@ struct HullConfig {
   /// The chi-shape length R (m): boundary edges strictly longer than R are eroded. The paper sets
   /// R = 2 x robot size. Rounded to whole millimetres, like the points.
   double max_edge_length = 1.2;
-  /// Runs of passable hull vertices whose opening (see narrow_gap_filter.h) is strictly shorter
-  /// than this (m) are marked blocked. The paper uses 2 x robot size.
+  /// Runs of passable hull vertices whose length under `narrow_gap_measure` (see
+  /// narrow_gap_filter.h) is strictly shorter than this (m) are marked blocked. The paper uses
+  /// 2 x robot size.
   double narrow_gap_length = 1.2;
+  /// What the narrow-gap filter measures: the opening between the flanking obstacle vertices
+  /// (default) or the chain between them.
+  NarrowGapMeasure narrow_gap_measure = NarrowGapMeasure::kOpening;
 
   /// Defaults with R and the narrow-gap length set to 2 x `robot_size` (the robot's diameter, m).
   static HullConfig forRobotSize(double robot_size);
 
   /// Throws gg::ConfigError naming every invalid field: a negative, NaN or sub-millimetre (but
   /// non-zero) down-sampling cell, R not in [0.001, kMaxHullCoordinate] m, a gap length not in
-  /// [0, kMaxHullCoordinate] m (0 turns the filter off), or a precedence that is not a
-  /// permutation of the four labels.
+  /// [0, kMaxHullCoordinate] m (0 turns the filter off), a measure outside the enum, or a
+  /// precedence that is not a permutation of the four labels.
   void validate() const;
   bool operator==(const HullConfig& o) const;
   bool operator!=(const HullConfig& o) const { return !(*this == o); }
