@@ -37,8 +37,24 @@ inline Wide cross(const MmPoint& o, const MmPoint& a, const MmPoint& b) {
 
 enum class NaiveSide { kInside, kBoundary, kOutside };
 
-// Boundary first, then Franklin's PNPOLY written as in his paper, with the division replaced
-// by an exact comparison of fractions.
+// Franklin's PNPOLY written as in his paper (no boundary rule: a point on an edge goes either
+// way), with the division replaced by an exact comparison of fractions. True = inside.
+inline bool naivePnpoly(const std::vector<MmPoint>& ring, const MmPoint& p) {
+  const std::size_t n = ring.size();
+  bool c = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const MmPoint& pi = ring[i];
+    const MmPoint& pj = ring[j];
+    if ((pi.y > p.y) == (pj.y > p.y)) continue;
+    // p.x < (pj.x - pi.x) * (p.y - pi.y) / (pj.y - pi.y) + pi.x
+    const Wide lhs = static_cast<Wide>(p.x - pi.x) * (pj.y - pi.y);
+    const Wide rhs = static_cast<Wide>(pj.x - pi.x) * (p.y - pi.y);
+    if (pj.y - pi.y > 0 ? lhs < rhs : lhs > rhs) c = !c;
+  }
+  return c;
+}
+
+// Boundary first, then PNPOLY.
 inline NaiveSide naiveSide(const std::vector<MmPoint>& ring, const MmPoint& p) {
   const std::size_t n = ring.size();
   if (n < 3) return NaiveSide::kOutside;
@@ -50,17 +66,7 @@ inline NaiveSide naiveSide(const std::vector<MmPoint>& ring, const MmPoint& p) {
       return NaiveSide::kBoundary;
     }
   }
-  bool c = false;
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const MmPoint& pi = ring[i];
-    const MmPoint& pj = ring[j];
-    if ((pi.y > p.y) == (pj.y > p.y)) continue;
-    // p.x < (pj.x - pi.x) * (p.y - pi.y) / (pj.y - pi.y) + pi.x
-    const Wide lhs = static_cast<Wide>(p.x - pi.x) * (pj.y - pi.y);
-    const Wide rhs = static_cast<Wide>(pj.x - pi.x) * (p.y - pi.y);
-    if (pj.y - pi.y > 0 ? lhs < rhs : lhs > rhs) c = !c;
-  }
-  return c ? NaiveSide::kInside : NaiveSide::kOutside;
+  return naivePnpoly(ring, p) ? NaiveSide::kInside : NaiveSide::kOutside;
 }
 
 // A rational number with a positive denominator.
@@ -114,6 +120,27 @@ inline void naiveDistance2(const MmPoint& v, const MmPoint& a, const MmPoint& b,
   }
 }
 
+// Calls f(c) for every cell centre c of the global grid of size s (mm) within the closed disc
+// of radius r (mm) around v and inside the window [min, max), row by row.
+template <typename F>
+void forEachCellInRange(const MmPoint& v, std::int64_t s, std::int64_t r,
+                        const std::optional<Aabb>& window, F f) {
+  const std::int64_t k_lo = (v.x - r) / s - 2, k_hi = (v.x + r) / s + 2;
+  const std::int64_t j_lo = (v.y - r) / s - 2, j_hi = (v.y + r) / s + 2;
+  for (std::int64_t j = j_lo; j <= j_hi; ++j) {
+    for (std::int64_t k = k_lo; k <= k_hi; ++k) {
+      const MmPoint c{k * s + s / 2, j * s + s / 2};
+      const Wide dx = c.x - v.x, dy = c.y - v.y;
+      if (dx * dx + dy * dy > static_cast<Wide>(r) * r) continue;
+      if (window && (c.x < toMm(window->min.x()) || c.x >= toMm(window->max.x()) ||
+                     c.y < toMm(window->min.y()) || c.y >= toMm(window->max.y()))) {
+        continue;
+      }
+      f(c);
+    }
+  }
+}
+
 // The Graph Gain of one viewpoint, straight from the definition.
 inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3& viewpoint,
                                 const GainConfig& config, double map_resolution,
@@ -156,52 +183,42 @@ inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3&
     return all;
   };
   std::int64_t columns = 0;
-  const std::int64_t k_lo = (v.x - r) / s - 2, k_hi = (v.x + r) / s + 2;
-  const std::int64_t j_lo = (v.y - r) / s - 2, j_hi = (v.y + r) / s + 2;
-  for (std::int64_t j = j_lo; j <= j_hi; ++j) {
-    for (std::int64_t k = k_lo; k <= k_hi; ++k) {
-      const MmPoint c{k * s + s / 2, j * s + s / 2};
-      const Wide dx = c.x - v.x, dy = c.y - v.y;
-      if (dx * dx + dy * dy > static_cast<Wide>(r) * r) continue;
-      if (window && (c.x < toMm(window->min.x()) || c.x >= toMm(window->max.x()) ||
-                     c.y < toMm(window->min.y()) || c.y >= toMm(window->max.y()))) {
-        continue;
-      }
-      if (naiveSide(ring, c) != NaiveSide::kOutside) continue;
-      bool counts = false;
-      bool found = false;
-      if (dx != 0 || dy != 0) {
-        std::optional<Ratio> best;
-        bool best_pass = true;
-        for (std::size_t i = 0; i < edges; ++i) {
-          const std::optional<Ratio> t = naiveCrossing(v, c, ring[i], ring[(i + 1) % n]);
-          if (!t) continue;
-          if (config.crossing_rule == CrossingRule::kFirstInOrder) {
-            found = true;
-            counts = pass[i];
-            break;
-          }
-          if (config.crossing_rule == CrossingRule::kAny) {
-            found = true;
-            counts = counts || pass[i];
-            continue;
-          }
-          if (!best || lessThan(*t, *best)) {
-            best = t;
-            best_pass = pass[i];
-          } else if (equal(*t, *best)) {
-            best_pass = best_pass && pass[i];
-          }
-        }
-        if (config.crossing_rule == CrossingRule::kNearest && best) {
+  forEachCellInRange(v, s, r, window, [&](const MmPoint& c) {
+    const Wide dx = c.x - v.x, dy = c.y - v.y;
+    if (naiveSide(ring, c) != NaiveSide::kOutside) return;
+    bool counts = false;
+    bool found = false;
+    if (dx != 0 || dy != 0) {
+      std::optional<Ratio> best;
+      bool best_pass = true;
+      for (std::size_t i = 0; i < edges; ++i) {
+        const std::optional<Ratio> t = naiveCrossing(v, c, ring[i], ring[(i + 1) % n]);
+        if (!t) continue;
+        if (config.crossing_rule == CrossingRule::kFirstInOrder) {
           found = true;
-          counts = best_pass;
+          counts = pass[i];
+          break;
+        }
+        if (config.crossing_rule == CrossingRule::kAny) {
+          found = true;
+          counts = counts || pass[i];
+          continue;
+        }
+        if (!best || lessThan(*t, *best)) {
+          best = t;
+          best_pass = pass[i];
+        } else if (equal(*t, *best)) {
+          best_pass = best_pass && pass[i];
         }
       }
-      if (!found) counts = exitPass();
-      if (counts) ++columns;
+      if (config.crossing_rule == CrossingRule::kNearest && best) {
+        found = true;
+        counts = best_pass;
+      }
     }
-  }
+    if (!found) counts = exitPass();
+    if (counts) ++columns;
+  });
   // z levels of DSVP's slab at the map resolution, within the window.
   double lo = viewpoint.z() - config.slab_below_m;
   double hi = viewpoint.z() + config.slab_above_m;

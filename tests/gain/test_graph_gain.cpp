@@ -4,70 +4,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "gain/graph_gain_cases.h"
 #include <gtest/gtest.h>
 
 #include "gg/common/error.h"
 #include "gg/gain/graph_gain.h"
 
-namespace gg::gain {
+namespace gg::gain::test {
 namespace {
-
-constexpr PointLabel S = PointLabel::kSuccessful;
-constexpr PointLabel O = PointLabel::kOccupied;
-constexpr PointLabel U = PointLabel::kUnknown;
-
-hull::LabeledPolygon polygon(const std::vector<Vec2>& v, const std::vector<PointLabel>& l) {
-  hull::LabeledPolygon p;
-  p.vertices = v;
-  p.labels = l;
-  p.blocked.assign(v.size(), 0);
-  return p;
-}
-
-// 0.2 m cells (centres at odd multiples of 0.1 m), no threshold.
-GainConfig config(CrossingRule rule = CrossingRule::kNearest,
-                  EdgePassability pass = EdgePassability::kBoth, double range = 2.0) {
-  GainConfig c;
-  c.range_m = range;
-  c.cell_size_m = 0.2;
-  c.min_effective_gain = 0.0;
-  c.crossing_rule = rule;
-  c.edge_passability = pass;
-  return c;
-}
-
-std::int64_t columns(const hull::LabeledPolygon& p, const Vec2& v, const GainConfig& c,
-                     const std::optional<Aabb>& window = std::nullopt) {
-  GraphGain g(c, 0.3);
-  GainContext ctx;
-  ctx.hull = &p;
-  ctx.window = window;
-  g.prepare(ctx);
-  return g.countColumns(Vec3(v.x(), v.y(), 0.75));
-}
-
-// Whether the single cell centred at `cell` counts (a window around it isolates it).
-bool cellCounts(const hull::LabeledPolygon& p, const Vec2& v, const Vec2& cell,
-                const GainConfig& c) {
-  Aabb w;
-  w.min = Vec3(cell.x() - 0.05, cell.y() - 0.05, -10);
-  w.max = Vec3(cell.x() + 0.05, cell.y() + 0.05, 10);
-  return columns(p, v, c, w) == 1;
-}
-
-// Cell centres of the 0.2 m grid within `range` of v, as a list.
-std::vector<Vec2> disc(const Vec2& v, double range) {
-  std::vector<Vec2> out;
-  for (int j = -40; j < 40; ++j) {
-    for (int i = -40; i < 40; ++i) {
-      const Vec2 c((i + 0.5) * 0.2, (j + 0.5) * 0.2);
-      if ((c - v).squaredNorm() <= range * range + 1e-9) out.push_back(c);
-    }
-  }
-  return out;
-}
-
-const std::vector<Vec2> kSquare = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
 
 TEST(GraphGainTest, AllPassableSquareCountsEveryOutsideCellInRange) {
   const Vec2 v(0.0, 0.0);
@@ -96,22 +40,6 @@ TEST(GraphGainTest, OnlyTheWedgeBehindAPassableGapCounts) {
   EXPECT_EQ(columns(p, Vec2::Zero(), config(CrossingRule::kNearest, EdgePassability::kAtLeastOne)),
             one);
   EXPECT_LT(both, one);
-}
-
-// A 6 x 2 m room with a slit from its top edge at x = 2.9 .. 3.1; only the right wall x = 6 is
-// passable. Seen from (1, 1.5), the cell (7.1, 1.5) lies behind the slit's two walls and then
-// the passable right wall.
-hull::LabeledPolygon slitRoom(std::size_t rotate) {
-  std::vector<Vec2> v = {{0, 0},     {6, 0},     {6, 2},   {3.1, 2},
-                         {3.1, 0.5}, {2.9, 0.5}, {2.9, 2}, {0, 2}};
-  std::vector<PointLabel> l = {O, S, S, O, O, O, O, O};
-  std::vector<Vec2> rv;
-  std::vector<PointLabel> rl;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    rv.push_back(v[(i + rotate) % v.size()]);
-    rl.push_back(l[(i + rotate) % v.size()]);
-  }
-  return polygon(rv, rl);
 }
 
 TEST(GraphGainTest, CrossingRulesDisagreeBehindAnObstacle) {
@@ -264,4 +192,4 @@ TEST(GraphGainTest, InvalidUseThrowsAndBadViewpointsHaveNoGain) {
 }
 
 }  // namespace
-}  // namespace gg::gain
+}  // namespace gg::gain::test

@@ -15,9 +15,12 @@ enum class GainMethod {
 
 /// Which hull edge decides a cell when the segment viewpoint -> cell meets several (Graph Gain).
 enum class CrossingRule {
-  kNearest,       ///< "nearest": the crossing nearest the viewpoint (physically right; default).
-  kFirstInOrder,  ///< "first_in_order": the first crossed edge in polygon order (Algorithm 4).
-  kAny            ///< "any": any passable crossed edge (the official Graph Gain code).
+  kNearest,  ///< "nearest": the crossing nearest the viewpoint (physically right; default).
+  /// "first_in_order": the crossed edge of smallest index decides. Keeps Algorithm 4's
+  /// dependence on the polygon's indexing, but with the project's closed crossing test,
+  /// boundary-cell rule and exit rule, so it is not Algorithm 4 literally (graph_gain.h).
+  kFirstInOrder,
+  kAny  ///< "any": any passable crossed edge (the official Graph Gain code).
 };
 
 /// When a hull edge lets the robot's view through (Graph Gain).

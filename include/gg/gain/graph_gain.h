@@ -30,10 +30,15 @@ namespace gg::gain {
 ///   when S passes through a point shared by several edges (a hull vertex, or a crossing of a
 ///   non-simple ring); the cell then counts only when every tied edge is passable. This rule
 ///   is symmetric, so it does not depend on the indexing or rotation of the polygon.
-/// - `first_in_order`: the crossed edge of smallest index (edge i joins vertex i to i + 1),
-///   Algorithm 4 taken literally; it depends on the indexing by design. The crossing test is
-///   the closed one above, not Algorithm 4's strict sign test, which would let a segment
-///   through a vertex pass unseen.
+/// - `first_in_order`: the crossed edge of smallest index (edge i joins vertex i to i + 1). It
+///   keeps Algorithm 4's dependence on the indexing, and nothing else of its letter: the
+///   crossing test is the closed one above (Algorithm 4's strict sign test misses segments
+///   through a vertex or along an edge, and the edges through a viewpoint on the boundary),
+///   cells on the boundary never count (Algorithm 3's PNPOLY counts some, by edge
+///   orientation), the exit rule below applies (Algorithm 4 returns nothing, i.e. no gain, when
+///   no edge passes its test), and Algorithm 4 starts with the closing edge (P_0, P_{n-1}).
+///   tests/gain/paper_literal_gain.h is Algorithms 3-4 as printed, and test_paper_literal.cpp
+///   shows case by case where they and the default differ.
 /// - `any`: the cell counts when some crossed edge is passable (the official code).
 /// - No crossed edge: possible only when v is not strictly inside. S then leaves the hull at v
 ///   itself, and the cell counts when every edge nearest to v (exact distance; the edges
