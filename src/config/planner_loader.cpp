@@ -1,11 +1,51 @@
 #include "gg/config/planner_loader.h"
 
+#include <charconv>
+#include <optional>
+#include <system_error>
+
 #include "yaml_reader.h"
 
 #include "gg/common/error.h"
 
 namespace gg::config {
 namespace {
+
+// The shortest decimal that reads back as `v` (so a parameter string is the value itself).
+std::string shortest(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, r.ptr);
+}
+
+// planner.window_half_x / _y when given: a finite number > 0.
+std::optional<double> plannerWindowHalf(YamlMap& p, const std::string& key) {
+  if (!p.has(key)) return std::nullopt;
+  const double v = p.number(key);
+  if (!(v > 0.0)) p.fail(key, "must be > 0 (the sliding window's half extent, m)");
+  return v;
+}
+
+// Makes the planner's window and the gain's one (see loadPlannerFile()).
+void joinWindows(const std::string& path, const std::optional<double> (&planner)[2],
+                 bool gain_window_given, PlannerFile& out) {
+  const char* const keys[2] = {kWindowHalfXParam, kWindowHalfYParam};
+  const char* const axes[2] = {"x", "y"};
+  for (int a = 0; a < 2; ++a) {
+    if (!planner[a]) continue;
+    double& gain = out.gain.window_half_extent_m[a];
+    if (gain_window_given && gain != *planner[a]) {
+      throw ConfigError(path + ": planner." + keys[a] + " (" + shortest(*planner[a]) +
+                        ") and gain.window_half_extent_m." + axes[a] + " (" + shortest(gain) +
+                        ") differ: the planner grows its graph in the window the gain counts "
+                        "in; give the window once, or the same value in both");
+    }
+    gain = *planner[a];
+  }
+  out.planner_params.erase(kWindowHalfXParam);
+  out.planner_params.erase(kWindowHalfYParam);
+  out.planner_params = plannerParamsWithWindow(out.planner_params, out.gain);
+}
 
 PointLabel parseLabel(YamlMap& m, const std::string& key, const std::string& name) {
   if (name == "successful") return PointLabel::kSuccessful;
@@ -62,12 +102,17 @@ PlannerFile loadPlannerFile(const std::string& path) {
   YamlMap top(loadYamlFile(path), path, "");
   PlannerFile out;
   try {
+    std::optional<double> planner_window[2];
     if (top.has("planner")) {
       YamlMap p = top.map("planner");
+      planner_window[0] = plannerWindowHalf(p, kWindowHalfXParam);
+      planner_window[1] = plannerWindowHalf(p, kWindowHalfYParam);
       out.planner_params = p.scalars();
     }
+    bool gain_window_given = false;
     if (top.has("gain")) {
       YamlMap g = top.map("gain");
+      gain_window_given = g.has("window_half_extent_m");
       readGain(g, out.gain);
       g.finish();
     }
@@ -77,12 +122,40 @@ PlannerFile loadPlannerFile(const std::string& path) {
       h.finish();
     }
     top.finish();
+    joinWindows(path, planner_window, gain_window_given, out);
     out.gain.validate();
     out.hull.validate();
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     if (what.rfind(path, 0) == 0) throw;
     throw ConfigError(path + ": " + what);
+  }
+  return out;
+}
+
+std::map<std::string, std::string> plannerParamsWithWindow(
+    const std::map<std::string, std::string>& params, const gain::GainConfig& gain) {
+  std::map<std::string, std::string> out = params;
+  const char* const keys[2] = {kWindowHalfXParam, kWindowHalfYParam};
+  const char* const axes[2] = {"x", "y"};
+  for (int a = 0; a < 2; ++a) {
+    const double value = gain.window_half_extent_m[a];
+    const auto it = out.find(keys[a]);
+    if (it != out.end()) {
+      const std::string& text = it->second;
+      double given = 0.0;
+      const auto r = std::from_chars(text.data(), text.data() + text.size(), given);
+      const std::string both = std::string("planner parameter ") + keys[a] + " ('" + text +
+                               "') and gain.window_half_extent_m." + axes[a] + " (" +
+                               shortest(value) + ")";
+      if (r.ec != std::errc() || r.ptr != text.data() + text.size()) {
+        throw ConfigError(both + ": the planner parameter is not a number");
+      }
+      if (given != value) {
+        throw ConfigError(both + " differ: the planner and the gain share one sliding window");
+      }
+    }
+    out[keys[a]] = shortest(value);
   }
   return out;
 }
