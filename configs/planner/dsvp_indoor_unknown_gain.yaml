@@ -24,7 +24,7 @@ gain:
   vertical_fov_deg: 30.0
   reproduce_dsvp_fov_bug: false
   clip_to_window: true
-  window_half_extent_m: [15.0, 15.0, 5.0]
+  window_half_extent_m: [15.0, 15.0, 5.0]  # x, y: the planner's window_half_x/y (one window)
   ranking:
     min_gain_range_m: 3.0
     direction_coeff: 0.2
