@@ -43,10 +43,15 @@ gg_add_library(config
   PRIVATE_DEPS yaml-cpp)
 
 if(GG_BUILD_TOOLS)
+  # The tools' planning iteration, a library of its own so that the tests run what the tool runs.
+  add_library(gg_plan_session STATIC tools/plan_session.cpp)
+  target_include_directories(gg_plan_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+  target_link_libraries(gg_plan_session PUBLIC gg::config gg::sensor gg::planners_gain)
+  gg_set_target_properties(gg_plan_session)
   add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp
                            tools/plan_command.cpp tools/plan_picture.cpp)
-  target_link_libraries(graphgain PRIVATE gg::config gg::io gg::sensor gg::planners_gain
-                                          CLI11::CLI11)
+  target_link_libraries(graphgain PRIVATE gg_plan_session gg::config gg::io gg::sensor
+                                          gg::planners_gain CLI11::CLI11)
   gg_set_target_properties(graphgain)
   install(TARGETS graphgain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

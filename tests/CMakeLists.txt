@@ -46,6 +46,15 @@ if(GG_BUILD_TOOLS)
                      --out "${CMAKE_CURRENT_BINARY_DIR}/cli/${bad}")
     set_tests_properties(cli_rejects_${bad} PROPERTIES LABELS cli WILL_FAIL TRUE)
   endforeach()
+  # Exit codes: 2 bad input (with the precise reason), 3 nothing to plan.
+  add_test(NAME cli_plan_exits_3_without_viewpoint
+           COMMAND sh -c "\"$<TARGET_FILE:graphgain>\" plan --config \"${PROJECT_SOURCE_DIR}/configs/worlds/unit/box_room.yaml\" --floor frontier --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit3\"; test $? -eq 3")
+  add_test(NAME cli_world_exits_2_on_start_in_wall
+           COMMAND sh -c "\"$<TARGET_FILE:graphgain>\" world --config \"${CMAKE_CURRENT_SOURCE_DIR}/data/bad_world_start_in_wall.yaml\" --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit2\" 2>&1 | grep -q 'inside an obstacle' && { \"$<TARGET_FILE:graphgain>\" world --config \"${CMAKE_CURRENT_SOURCE_DIR}/data/bad_world_start_in_wall.yaml\" --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit2\" >/dev/null 2>&1; test $? -eq 2; }")
+  set_tests_properties(cli_plan_exits_3_without_viewpoint cli_world_exits_2_on_start_in_wall
+                       PROPERTIES LABELS cli TIMEOUT 300)
+  # The tool's planning iteration on floors at any height, ramps, real maps and far coordinates.
+  gg_add_test(test_gg_real_input SOURCES integration/test_real_input.cpp DEPS gg_plan_session)
   if(EXISTS "${GG_SHARED_DATA_DIR}/geb079.bt")
     add_test(NAME cli_world_geb079
              COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/real_maps/geb079.yaml"

@@ -26,7 +26,9 @@ double msSince(Clock::time_point t0) {
 
 ExplorationRanker::ExplorationRanker(const map::OccupancyMap& map, const GainConfig& config,
                                      const hull::HullConfig& hull_config)
-    : ExplorationRanker(makeGainEvaluator(map, config), config, hull_config) {}
+    : ExplorationRanker(makeGainEvaluator(map, config), config, hull_config) {
+  frame_origin_ = map.frameOrigin();
+}
 
 ExplorationRanker::ExplorationRanker(std::unique_ptr<GainEvaluator> evaluator,
                                      const GainConfig& config, const hull::HullConfig& hull_config)
@@ -115,8 +117,19 @@ void ExplorationRanker::densities(const ExplorationTree& tree) {
   }
 }
 
-RankingResult ExplorationRanker::rank(const ExplorationTree& tree) {
+const ExplorationTree& ExplorationRanker::inMapFrame(const ExplorationTree& tree) {
+  if (frame_origin_.isZero()) return tree;
+  // Hull sites are integer millimetres and the gains walk the octree, both in the map frame; the
+  // ranking itself only uses differences of positions, so one translated copy serves all.
+  local_tree_ = tree;
+  for (TreeNode& n : local_tree_.nodes) n.position -= frame_origin_;
+  for (ExpansionFailure& f : local_tree_.failures) f.position -= frame_origin_;
+  return local_tree_;
+}
+
+RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
   const Clock::time_point t_start = Clock::now();
+  const ExplorationTree& tree = inMapFrame(world_tree);
   RankingResult out;
   const std::size_t n = tree.nodes.size();
   if (n == 0 || tree.root < 0 || static_cast<std::size_t>(tree.root) >= n) return out;

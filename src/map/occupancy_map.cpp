@@ -35,6 +35,17 @@ std::string formatVec(const Vec3& v) {
 
 }  // namespace
 
+double frameQuantum(double resolution) {
+  // The smallest multiple of the resolution that is a whole number of metres (0.3 m -> 3 m), so
+  // that a shifted frame keeps every grid anchored at the origin aligned: the map's cells, the
+  // hull's 0.5 m down-sampling cells and the ground truth's decimetre voxels.
+  for (int n = 1; n <= 10000; ++n) {
+    const double q = n * resolution;
+    if (q >= 1.0 - 1e-9 && std::abs(q - std::round(q)) < 1e-9 * n) return std::round(q);
+  }
+  return resolution;
+}
+
 OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : config_(config) {
   config_.validate();
   if (!frame_origin.allFinite()) {
@@ -74,7 +85,8 @@ Vec3 chooseFrameOrigin(const Aabb& bounds, const MapConfig& config) {
   const Vec3 lo = bounds.min.array() - margin, hi = bounds.max.array() + margin;
   if (lo.cwiseAbs().maxCoeff() < limit && hi.cwiseAbs().maxCoeff() < limit) return Vec3::Zero();
   const Vec3 centre = 0.5 * (bounds.min + bounds.max);
-  const Vec3 origin = ((centre / res).array().round() * res).matrix();
+  const double q = frameQuantum(res);
+  const Vec3 origin = ((centre / q).array().round() * q).matrix();
   const Vec3 half = ((hi - origin).cwiseAbs()).cwiseMax((lo - origin).cwiseAbs());
   if (half.maxCoeff() >= limit) {
     std::ostringstream os;

@@ -33,10 +33,14 @@ io::RgbImage drawPlan(const map::OccupancyMap& map, const ExplorationTree& tree,
     canvas.dot(f.position.head<2>(), 1.2, c);
   }
   for (const TreeNode& n : tree.nodes) canvas.dot(n.position.head<2>(), 2.0, {40, 80, 200});
+  // The hull is in the map frame (ExplorationRanker::lastHull).
+  const Vec2 frame = map.frameOrigin().head<2>();
   for (std::size_t i = 0; i < hull.size(); ++i) {
     const std::size_t j = (i + 1) % hull.size();
-    if (hull.size() > 1) canvas.line(hull.vertices[i], hull.vertices[j], {0, 160, 0}, 2.0);
-    if (hull.blocked[i]) canvas.dot(hull.vertices[i], 2.5, {0, 0, 0});
+    if (hull.size() > 1) {
+      canvas.line(hull.vertices[i] + frame, hull.vertices[j] + frame, {0, 160, 0}, 2.0);
+    }
+    if (hull.blocked[i]) canvas.dot(hull.vertices[i] + frame, 2.5, {0, 0, 0});
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     canvas.line(path[k].head<2>(), path[k + 1].head<2>(), {220, 0, 200}, 3.0);

@@ -131,6 +131,13 @@ class FloorSearch {
   std::vector<std::pair<int, int>> footprint_;
 };
 
+// A height for messages, in metres with centimetres.
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
 }  // namespace
 
 FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& robot) {
@@ -173,7 +180,7 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
     }
     if (solid(grid.at(*start))) {
       throw ConfigError(where.str() +
-                        " is inside an obstacle at the probe height z = " + std::to_string(*probe));
+                        " is inside an obstacle at the probe height z = " + metres(*probe));
     }
     for (int k = start->z(); k >= 0; --k) {
       if (solid(grid.at(Index3(si, sj, k)))) {
@@ -182,15 +189,13 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       }
     }
     if (!std::isfinite(start_ground)) {
-      throw ConfigError(where.str() +
-                        " has no floor below the probe height z = " + std::to_string(*probe));
+      throw ConfigError(where.str() + " has no floor below the probe height z = " + metres(*probe));
     }
-    out.start_ground_source =
-        "the first surface below the probe height z = " + std::to_string(*probe);
+    out.start_ground_source = "the first surface below the probe height z = " + metres(*probe);
     const FloorSearch::Stand st = search.stand(si, sj, start_ground);
     if (!std::isfinite(st.ground)) {
       throw ConfigError(where.str() + " is not standable on the surface at z = " +
-                        std::to_string(start_ground) + ": " + st.why);
+                        metres(start_ground) + ": " + st.why);
     }
     g0 = st.ground;
   } else {
@@ -202,6 +207,9 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       const bool above = k + 1 < grid.dims().z() && solid(grid.at(Index3(si, sj, k + 1)));
       if (!here || above) continue;
       const double surface = grid.cellMin(Index3(si, sj, k)).z() + res;
+      // The top of the grid is the outside of the data (an octree's opaque unobserved mass has
+      // its spare free border there), not a floor: the body must fit below the grid's top cell.
+      if (surface + robot.ground_clearance + robot.body_height > b.max.z() - res) break;
       ++surfaces;
       const FloorSearch::Stand st = search.stand(si, sj, surface);
       if (std::isfinite(st.ground)) {
@@ -217,11 +225,10 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
     if (!std::isfinite(g0)) {
       throw ConfigError(where.str() + " has no standable surface in its column (" +
                         std::to_string(surfaces) + " surfaces); the lowest, at z = " +
-                        std::to_string(first_surface) + ", is not standable: " + first_why);
+                        metres(first_surface) + ", is not standable: " + first_why);
     }
-    out.start_ground_source = "the lowest standable surface of the start column (" +
-                              std::to_string(surfaces) +
-                              " surfaces below it or none; --probe-z picks another storey)";
+    out.start_ground_source = "the lowest standable of " + std::to_string(surfaces) +
+                              " surface(s) in the start column; --probe-z picks another storey";
   }
   out.start_ground_z = start_ground;
 

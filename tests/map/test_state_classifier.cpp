@@ -54,6 +54,70 @@ TEST_F(ClassifierTest, DitchAndStepAreUntraversableUnknownIsFrontier) {
   EXPECT_EQ(at(0.0, 0.0), StateClass::kFree);
 }
 
+TEST_F(ClassifierTest, EveryNonFreeStateSaysWhichRuleDecided) {
+  const RobotConfig robot;
+  // A wall standing on the floor is untraversable terrain under the footprint before it is a
+  // body collision (the ground search reaches the step limit, 0.35 m, which the body's lowest
+  // voxel shares); an overhang above that reach (a table top at 0.6-0.9 m) hits a taller body.
+  const StateResult wall = classifier_->classifyAt(3.0 - robot.radius + 0.01, 1.35, 0.0);
+  EXPECT_EQ(wall.state, StateClass::kOccupied);
+  RobotConfig tall;
+  tall.body_height = 0.6;
+  OccupancyMap overhang{MapConfig()};
+  test::makeObservedFloor(overhang, Vec2(-3.0, -3.0), Vec2(3.0, 3.0));
+  test::fillBox(overhang, Vec3(1.5, -1.2, 0.6), Vec3(2.1, 1.2, 0.9), CellState::kOccupied);
+  const StateResult body = StateClassifier(overhang, tall).classifyAt(1.25, 0.15, 0.0);
+  EXPECT_EQ(body.reason, StateReason::kBodyCollision) << describe(body, tall);
+  EXPECT_NEAR(body.body_center.x(), 1.25, 1e-9);
+  EXPECT_NE(describe(body, robot).find("body collision"), std::string::npos);
+  const StateResult ditch = classifier_->classifyAt(-1.65, 0.0, 0.0);
+  EXPECT_EQ(ditch.reason, StateReason::kDrop);
+  EXPECT_NE(describe(ditch, robot).find("drop"), std::string::npos);
+  // Straddling the platform's edge: the ground under the footprint spans 0.6 m.
+  const StateResult edge = classifier_->classifyAt(0.0, 4.2, 0.0);
+  EXPECT_EQ(edge.state, StateClass::kOccupied);
+  EXPECT_TRUE(edge.reason == StateReason::kRoughTerrain || edge.reason == StateReason::kStep)
+      << toString(edge.reason);
+  EXPECT_NE(describe(edge, robot).find("untraversable"), std::string::npos);
+  const StateResult unseen = classifier_->classifyAt(0.0, 7.5, 0.0);
+  EXPECT_EQ(unseen.state, StateClass::kUnknown);
+  EXPECT_NE(describe(unseen, robot).find("unobserved"), std::string::npos);
+  EXPECT_EQ(classifier_->classifyAt(0.0, 0.0, 0.0).reason, StateReason::kNone);
+}
+
+// The footprint knowledge and the classifier agree at any floor height, not only at multiples of
+// the resolution: the start is free right after insertRobotFootprint on an empty map.
+TEST(FootprintTest, StartIsFreeAtEveryFloorHeight) {
+  RobotConfig robot;
+  robot.unobserved_floor = RobotConfig::UnobservedFloor::kFrontier;  // the strict policy
+  for (double h = -0.30; h <= 0.60 + 1e-9; h += 0.05) {
+    for (const double floor_z : {h, 17.0 + h}) {
+      OccupancyMap map{MapConfig()};
+      const Vec3 sensor = standingSensorPosition(map, robot, 1.37, -2.21, floor_z);
+      insertRobotFootprint(map, robot, sensor);
+      const StateResult s = StateClassifier(map, robot).classify(sensor);
+      EXPECT_EQ(s.state, StateClass::kFree) << "floor " << floor_z << ": " << describe(s, robot);
+      EXPECT_NEAR(s.position.z(), sensor.z(), 1e-9) << "floor " << floor_z;
+    }
+  }
+}
+
+TEST(FrameTest, ShiftedFrameKeepsWorldCoordinatesAtTheInterface) {
+  const Vec3 origin(500001.0, 5000001.0, 0.0);
+  OccupancyMap map(MapConfig(), origin);
+  EXPECT_EQ(map.frameOrigin(), origin);
+  const Vec3 p(500003.1, 5000000.2, 0.45);
+  map.setCells({p}, CellState::kOccupied);
+  EXPECT_EQ(map.cellState(p), CellState::kOccupied);
+  EXPECT_EQ(map.cellState(p + Vec3(0.3, 0.0, 0.0)), CellState::kUnknown);
+  // The same world point is beyond the key range of a zero frame.
+  OccupancyMap zero{MapConfig()};
+  EXPECT_FALSE(zero.addressable(p));
+  EXPECT_TRUE(map.addressable(p));
+  EXPECT_NEAR(frameQuantum(0.3), 3.0, 1e-12);
+  EXPECT_NEAR(frameQuantum(0.05), 1.0, 1e-12);
+}
+
 TEST_F(ClassifierTest, WindowGivesOutsideWindow) {
   classifier_->setWindow(Window{Vec2(0.0, 0.0), Vec2(2.0, 2.0)});
   EXPECT_EQ(at(1.9, 0.0), StateClass::kFree);

@@ -211,5 +211,35 @@ TEST(WorldFileTest, SharedRealMapsLoad) {
   EXPECT_GT(flat.grid().count(CellState::kOccupied), 1000u);
 }
 
+TEST(WorldBuilderTest, NotStandableStartsSayWhy) {
+  // On the edge of a 0.4 m step: the footprint spans the step.
+  WorldSpec spec = roomSpec();
+  spec.steps.push_back({Vec2(5.0, 0.0), Vec2(10.0, 10.0), 0.4});
+  spec.start = {5.0, 5.0, 0.0};
+  try {
+    analyzeFloor(buildWorld(spec), map::RobotConfig());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("untraversable"), std::string::npos) << e.what();
+  }
+  // Without a probe height (real maps) the start stands on the lowest standable surface, and a
+  // probe outside the world's z bounds names z, the bounds and the option.
+  spec = roomSpec();
+  GroundTruth truth = buildWorld(spec);
+  GroundTruth no_probe(truth.name(), truth.grid(), truth.start(), std::nullopt);
+  const FloorAnalysis lowest = analyzeFloor(no_probe, map::RobotConfig());
+  EXPECT_NEAR(lowest.start_ground_z, spec.floor_height, 1e-9);
+  EXPECT_NE(lowest.start_ground_source.find("lowest standable"), std::string::npos);
+  GroundTruth high_probe(truth.name(), truth.grid(), truth.start(), 40.0);
+  try {
+    analyzeFloor(high_probe, map::RobotConfig());
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("z = 40"), std::string::npos) << what;
+    EXPECT_NE(what.find("--probe-z"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace gg::world

@@ -71,7 +71,8 @@ class ExplorationRanker {
   ExplorationRanker(const ExplorationRanker&) = delete;
   ExplorationRanker& operator=(const ExplorationRanker&) = delete;
 
-  /// Scores every node of `tree` (see the class comment). An empty tree gives empty vectors.
+  /// Scores every node of `tree` (world frame; see the class comment). An empty tree gives empty
+  /// vectors.
   RankingResult rank(const ExplorationTree& tree);
 
   /// Sets the exploration direction from the previous plan's path: the unit x/y vector from
@@ -84,18 +85,28 @@ class ExplorationRanker {
 
   const GainConfig& config() const { return config_; }
   const hull::HullConfig& hullConfig() const { return hull_config_; }
-  /// The hull of the last rank() (empty for Unknown Gain).
+  /// The hull of the last rank() (empty for Unknown Gain), in the map frame: add frameOrigin()
+  /// to its vertices for world coordinates.
   const hull::LabeledPolygon& lastHull() const { return hull_; }
+
+  /// World position of the map frame (OccupancyMap::frameOrigin) that the hull and the gains
+  /// work in; rank() takes world-frame trees and translates them. Set from the map by the map
+  /// constructor; zero (world frame) by default with a given evaluator.
+  const Vec3& frameOrigin() const { return frame_origin_; }
+  void setFrameOrigin(const Vec3& origin) { frame_origin_ = origin; }
 
  private:
   void shortestPaths(const ExplorationTree& tree, RankingResult* out);
   void densities(const ExplorationTree& tree);
+  const ExplorationTree& inMapFrame(const ExplorationTree& tree);
 
   GainConfig config_;
   hull::HullConfig hull_config_;
   std::unique_ptr<GainEvaluator> evaluator_;
   std::optional<Vec2> direction_;
   hull::LabeledPolygon hull_;
+  Vec3 frame_origin_ = Vec3::Zero();
+  ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
   std::vector<int> predecessor_;
   std::vector<int> density_;

@@ -110,9 +110,15 @@ class OccupancyMap {
 bool writeOctreeFile(const octomap::OcTree& tree, const Vec3& frame_origin,
                      const std::string& path);
 
+/// The step of shifted frame origins: the smallest multiple of `resolution` that is a whole
+/// number of metres (3 m at 0.3 m; the resolution itself if there is none below 10^4 cells), so
+/// every grid anchored at the origin (map cells, hull down-sampling, ground-truth voxels) stays
+/// aligned in the shifted frame and results are invariant under such shifts.
+double frameQuantum(double resolution);
+
 /// Chooses the map frame origin for a world: zero when the box, grown by the insertion range,
 /// fits OctoMap's key range around the world origin (so maps near the origin are unchanged),
-/// else the box centre rounded to a multiple of the resolution.
+/// else the box centre rounded to a multiple of frameQuantum(resolution).
 /// @throws InputError naming the box's extent and the limit when it cannot fit even then.
 Vec3 chooseFrameOrigin(const Aabb& world_bounds, const MapConfig& config);
 
