@@ -21,13 +21,13 @@ void filterNarrowGaps(LabeledPolygon& polygon, double narrow_gap_length, NarrowG
     return (polygon.vertices[(i + 1) % n] - polygon.vertices[i]).norm();
   };
 
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < n; ++i) perimeter += edge(i);
   std::size_t first_delimiter = n;
   for (std::size_t i = 0; i < n && first_delimiter == n; ++i) {
     if (!passableLabel(polygon.labels[i])) first_delimiter = i;
   }
   if (first_delimiter == n) {
-    double perimeter = 0.0;
-    for (std::size_t i = 0; i < n; ++i) perimeter += edge(i);
     if (perimeter < narrow_gap_length) polygon.blocked.assign(n, 1);
     return;
   }
@@ -44,9 +44,11 @@ void filterNarrowGaps(LabeledPolygon& polygon, double narrow_gap_length, NarrowG
     // Vertices strictly between prev and i; n - 1 when i is prev (a single delimiter, which
     // leaves no opening to measure, so the chain decides under both rules).
     const std::size_t run = (i + n - prev - 1) % n;
-    const double length = measure == NarrowGapMeasure::kOpening && i != prev
-                              ? (polygon.vertices[i] - polygon.vertices[prev]).norm()
-                              : chain;
+    // A run longer than the rest of the ring wraps around the hull: prev and i then bound one
+    // obstacle (a pillar), not a doorway, and the chain decides (see the header).
+    const bool doorway =
+        measure == NarrowGapMeasure::kOpening && i != prev && chain <= perimeter - chain;
+    const double length = doorway ? (polygon.vertices[i] - polygon.vertices[prev]).norm() : chain;
     if (run > 0 && length < narrow_gap_length) {
       for (std::size_t k = 1; k <= run; ++k) polygon.blocked[(prev + k) % n] = 1;
     }

@@ -149,15 +149,36 @@ TEST(NarrowGapFilterTest, OpeningIsTheStraightDistanceBetweenTheFlankingObstacle
 TEST(NarrowGapFilterTest, OpeningJudgesEveryRunByItsOwnFlanks) {
   // Two runs, each measured between its own obstacle vertices; one wraps past index 0.
   const LabeledPolygon p = poly(
-      {Vec2(0, 0), Vec2(0.5, -0.3), Vec2(1, 0), Vec2(3, 0), Vec2(2, 1), Vec2(1, 2), Vec2(-1, 1)},
+      {Vec2(0, 0), Vec2(0.5, -0.3), Vec2(1, 0), Vec2(3.5, 0), Vec2(2, 1), Vec2(1, 2), Vec2(-1, 1)},
       {L::kSuccessful, L::kUnknown, L::kOccupied, L::kOccupied, L::kSuccessful, L::kOccupied,
        L::kUnknown});
-  // Runs: {4} between v3 (3, 0) and v5 (1, 2): opening 2.83 m; {6, 0, 1} between v5 and v2
-  // (1, 0): opening 2.0 m; chain long. Nothing blocked at 1.2 m ...
+  // Runs: {4} between v3 (3.5, 0) and v5 (1, 2): opening 3.20 m; {6, 0, 1} between v5 and v2
+  // (1, 0): opening 2.0 m. Nothing blocked at 1.2 m ...
   EXPECT_EQ(filtered(p, 1.2, kOpening), (Flags{0, 0, 0, 0, 0, 0, 0}));
-  // ... the wrapping run goes at 2.1 m, the other at 2.9 m.
+  // ... the wrapping run goes at 2.1 m, the other at 3.3 m.
   EXPECT_EQ(filtered(p, 2.1, kOpening), (Flags{1, 1, 0, 0, 0, 0, 1}));
-  EXPECT_EQ(filtered(p, 2.9, kOpening), (Flags{1, 1, 0, 0, 1, 0, 1}));
+  EXPECT_EQ(filtered(p, 3.3, kOpening), (Flags{1, 1, 0, 0, 1, 0, 1}));
+}
+
+TEST(NarrowGapFilterTest, ARunAroundOneSmallObstacleIsNotADoorway) {
+  // A 4 m open square with one 0.5 m pillar on its boundary (v1, v2): the run v3 ... v0 is
+  // flanked by the pillar's two ends, 0.5 m apart, but it goes around the whole hull (chain
+  // 15.5 m of a 16 m perimeter). The segment between its flanks is the pillar, not a doorway.
+  const LabeledPolygon pillar = poly(
+      {Vec2(0, 0), Vec2(1.75, 0), Vec2(2.25, 0), Vec2(4, 0), Vec2(4, 4), Vec2(0, 4)},
+      {L::kSuccessful, L::kOccupied, L::kOccupied, L::kSuccessful, L::kUnknown, L::kSuccessful});
+  EXPECT_EQ(filtered(pillar, 1.2, kOpening), (Flags{0, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(filtered(pillar, 1.2, kChain), (Flags{0, 0, 0, 0, 0, 0}));
+  // It is measured by its chain under both rules.
+  EXPECT_EQ(filtered(pillar, 15.4, kOpening), (Flags{0, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(filtered(pillar, 15.6, kOpening), (Flags{1, 0, 0, 1, 1, 1}));
+  // With two more obstacle vertices, (4, 0) and (0, 4), every run is on the short side of the
+  // ring again and its opening counts: {0} spans 4.37 m (chain 5.75 m), {4} 5.66 m (chain 8 m).
+  LabeledPolygon two = pillar;
+  two.labels[3] = L::kOccupied;
+  two.labels[5] = L::kOccupied;
+  EXPECT_EQ(filtered(two, 4.5, kOpening), (Flags{1, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(filtered(two, 4.5, kChain), (Flags{0, 0, 0, 0, 0, 0}));
 }
 
 TEST(NarrowGapFilterTest, WithoutTwoObstacleVerticesBothRulesMeasureThePerimeter) {

@@ -113,7 +113,8 @@ inline std::vector<SitePoint> toSites(const hull::LabeledPolygon& polygon) {
 
 /// Naive reference of the narrow-gap rule (narrow_gap_filter.h): for every passable vertex, walk
 /// to the obstacle vertices on both sides and measure between them: their straight distance
-/// (opening, when there are two distinct ones) or the chain summed edge by edge. O(n²).
+/// (opening, when there are two distinct ones and the run's chain is at most half the
+/// perimeter) or the chain summed edge by edge. O(n²).
 inline std::vector<std::uint8_t> naiveNarrowGapFlags(const std::vector<Vec2>& v,
                                                      const std::vector<PointLabel>& labels,
                                                      double gap, hull::NarrowGapMeasure measure) {
@@ -126,26 +127,27 @@ inline std::vector<std::uint8_t> naiveNarrowGapFlags(const std::vector<Vec2>& v,
   const auto obstacles = std::count_if(labels.begin(), labels.end(), [](PointLabel l) {
     return l != PointLabel::kSuccessful && l != PointLabel::kUnknown;
   });
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < n; ++k) perimeter += edge(k);
   for (std::size_t i = 0; i < n; ++i) {
     if (!passable(i)) continue;
-    double length = 0.0;
-    if (obstacles == 0) {
-      for (std::size_t k = 0; k < n; ++k) length += edge(k);
-    } else {
+    double length = perimeter;
+    if (obstacles > 0) {
       std::size_t b = i;
       while (passable(b)) b = (b + n - 1) % n;
       std::size_t f = i;
       while (passable(f)) f = (f + 1) % n;
-      if (measure == hull::NarrowGapMeasure::kOpening && obstacles >= 2) {
-        length = (v[f] - v[b]).norm();
-      } else {
-        // Chain from obstacle vertex b forward to the next one.
-        std::size_t k = b;
-        do {
-          length += edge(k);
-          k = (k + 1) % n;
-        } while (passable(k));
-      }
+      // Chain from obstacle vertex b forward to the next one.
+      double chain = 0.0;
+      std::size_t k = b;
+      do {
+        chain += edge(k);
+        k = (k + 1) % n;
+      } while (passable(k));
+      const bool short_side = chain <= perimeter - chain;
+      length = measure == hull::NarrowGapMeasure::kOpening && obstacles >= 2 && short_side
+                   ? (v[f] - v[b]).norm()
+                   : chain;
     }
     flags[i] = length < gap ? 1 : 0;
   }

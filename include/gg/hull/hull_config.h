@@ -30,7 +30,8 @@ inline int labelRank(const std::array<int, 4>& ranks, PointLabel label) {
 /// `hull.narrow_gap_measure`); see narrow_gap_filter.h.
 enum class NarrowGapMeasure {
   /// "opening" (default): the straight distance between the two obstacle vertices that flank the
-  /// run, i.e. the width of the doorway the robot would pass through.
+  /// run, i.e. the width of the doorway the robot would pass through (a run that wraps around
+  /// the hull, longer than the rest of the ring, is no doorway and is measured by its chain).
   kOpening,
   /// "chain": the length of the polygon chain between those two vertices (the run's edges plus
   /// the two edges joining it to them), an upper bound on the opening.

@@ -27,9 +27,15 @@ namespace gg::hull {
 /// last vertex: a single passable vertex between two far-apart obstacles has an own extent of 0
 /// and must not be blocked.
 ///
-/// Without two distinct obstacle vertices there is no opening: with one (the run starts and ends
-/// at it) or none (every vertex is passable; the whole polygon is one run) both rules measure
-/// the chain, which is then the perimeter, so only a hull smaller than the robot is blocked.
+/// The opening is a doorway only for a run on the short side of the ring: a run whose chain is
+/// longer than the rest of the perimeter wraps around the hull, and its two flanking obstacle
+/// vertices are the ends of one obstacle (say a 0.5 m pillar on an otherwise open hull), not
+/// the posts of a doorway; the segment between them runs along the obstacle, and measuring it
+/// would block the whole frontier. Such a run is measured by its chain under both rules.
+/// Likewise without two distinct obstacle vertices there is no opening: with one (the run
+/// starts and ends at it) or none (every vertex is passable; the whole polygon is one run) both
+/// rules measure the chain, which is then the perimeter, so only a hull smaller than the robot
+/// is blocked.
 /// Runs are cyclic (a run may wrap past index 0). Degenerate polygons follow the same rule: a
 /// segment's perimeter is twice its length, a single vertex's is 0. `narrow_gap_length == 0`
 /// blocks nothing. O(n).
