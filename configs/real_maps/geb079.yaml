@@ -1,6 +1,7 @@
-# Freiburg building 079 (../shared/data/geb079.bt, 0.08 m). The real scan leaves many cells
-# unobserved even inside the corridor at body height, so unknown cells are treated as free here
-# (rays pass through them); only observed occupied cells are solid.
+# Freiburg building 079 (../shared/data/geb079.bt, 0.08 m). A real scan: never-observed cells
+# (floor holes, pockets at body height) are `unobserved` (configs/worlds/README.md): no LiDAR
+# return, and only the map's own observed cells are obstacles or ground. The start stands on the
+# lowest standable surface of its column (the corridor floor, at z = 0.0 after quantisation).
 name: geb079
-start: {x: 0.0, y: 0.0, yaw: 0.0}
-source: {file: ../../../shared/data/geb079.bt, unknown: free}
+start: {x: -2.0, y: 0.0, yaw: 0.0}
+source: {file: ../../../shared/data/geb079.bt, unknown: unobserved}

@@ -105,13 +105,30 @@ std::unique_ptr<octomap::OcTree> readOctree(const std::string& path) {
   return std::make_unique<octomap::OcTree>(*m.octree());
 }
 
-world::GroundTruth fromFile(const std::string& path, const std::string& name, bool unknown_opaque,
-                            bool solid, double mesh_res, const Pose2& start,
-                            std::optional<double> probe_z) {
+std::optional<world::UnknownCells> parseUnknown(const std::string& v) {
+  if (v == "auto") return std::nullopt;
+  if (v == "unobserved") return world::UnknownCells::kUnobserved;
+  if (v == "occupied") return world::UnknownCells::kOpaque;
+  return world::UnknownCells::kFree;
+}
+
+world::GroundTruth fromFile(const std::string& path, const std::string& name,
+                            std::optional<world::UnknownCells> unknown, bool solid, double mesh_res,
+                            const Pose2& start, std::optional<double> probe_z) {
   const std::string ext = extensionOf(path);
   if (isOctree(ext)) {
     const auto tree = readOctree(path);
-    return world::groundTruthFromOctree(*tree, unknown_opaque, name, start, probe_z);
+    if (!unknown) {
+      // A file with no free cell at all stores only obstacles (graphgain's ground_truth.bt), so
+      // its unknown cells are free space; a scan's octree has free cells and its unknown cells are
+      // never observed.
+      bool any_free = false;
+      for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end && !any_free; ++it) {
+        any_free = !tree->isNodeOccupied(*it);
+      }
+      unknown = any_free ? world::UnknownCells::kUnobserved : world::UnknownCells::kFree;
+    }
+    return world::groundTruthFromOctree(*tree, *unknown, name, start, probe_z);
   }
   if (isMesh(ext)) {
     world::MeshVoxelizerConfig mc;
@@ -159,10 +176,11 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
     if (file.empty()) s.fail("file", "is required");
     spec.source_file =
         fs::path(file).is_absolute() ? file : (fs::path(path).parent_path() / file).string();
-    const std::string unknown = s.string("unknown", "occupied");
-    if (unknown != "occupied" && unknown != "free")
-      s.fail("unknown", "expected 'occupied' or 'free'");
-    spec.source_unknown_is_occupied = unknown == "occupied";
+    spec.source_unknown = s.string("unknown", spec.source_unknown);
+    if (spec.source_unknown != "auto" && spec.source_unknown != "unobserved" &&
+        spec.source_unknown != "occupied" && spec.source_unknown != "free") {
+      s.fail("unknown", "expected 'auto', 'unobserved', 'occupied' or 'free'");
+    }
     const std::string fill = s.string("fill", "surface");
     if (fill != "surface" && fill != "solid") s.fail("fill", "expected 'surface' or 'solid'");
     spec.source_solid = fill == "solid";
@@ -195,13 +213,14 @@ world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& o) {
     // A source file carries no start height: without a probe the start stands on the lowest
     // standable surface of its column (analyzeFloor).
     const std::optional<double> probe = o.start_probe_z ? o.start_probe_z : spec.start_probe_z;
-    return fromFile(spec.source_file, spec.name, spec.source_unknown_is_occupied, spec.source_solid,
-                    o.mesh_resolution.value_or(spec.resolution), spec.start, probe);
+    return fromFile(spec.source_file, spec.name, parseUnknown(spec.source_unknown),
+                    spec.source_solid, o.mesh_resolution.value_or(spec.resolution), spec.start,
+                    probe);
   }
   if (!o.start) {
     throw ConfigError(path + ": an octree or mesh file carries no start pose; pass one (--start)");
   }
-  return fromFile(path, fs::path(path).stem().string(), true, false, mesh_res, *o.start,
+  return fromFile(path, fs::path(path).stem().string(), std::nullopt, false, mesh_res, *o.start,
                   o.start_probe_z);
 }
 

@@ -34,7 +34,7 @@ bool LidarConfig::operator==(const LidarConfig& o) const {
   return num_beams == o.num_beams && vertical_min_deg == o.vertical_min_deg &&
          vertical_max_deg == o.vertical_max_deg && horizontal_samples == o.horizontal_samples &&
          max_range == o.max_range && min_range == o.min_range && rate_hz == o.rate_hz &&
-         threads == o.threads;
+         threads == o.threads && unknown_returns == o.unknown_returns;
 }
 
 SimulatedLidar::SimulatedLidar(const world::DenseGrid& grid, const LidarConfig& config)
@@ -57,6 +57,11 @@ SimulatedLidar::SimulatedLidar(const world::DenseGrid& grid, const LidarConfig& 
 }
 
 double SimulatedLidar::castRay(const Vec3& o, const Vec3& d) const {
+  CellState ignored;
+  return castRay(o, d, &ignored);
+}
+
+double SimulatedLidar::castRay(const Vec3& o, const Vec3& d, CellState* hit) const {
   const world::Index3& dims = grid_.dims();
   const double res = grid_.resolution();
   const Aabb box = grid_.bounds();
@@ -99,7 +104,10 @@ double SimulatedLidar::castRay(const Vec3& o, const Vec3& d) const {
   double t_entry = t0;
   for (;;) {
     if (t_entry > config_.max_range) return -1.0;
-    if (cells[idx] != static_cast<std::uint8_t>(CellState::kFree)) return t_entry;
+    if (cells[idx] != static_cast<std::uint8_t>(CellState::kFree)) {
+      *hit = static_cast<CellState>(cells[idx]);
+      return t_entry;
+    }
     const int a =
         t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     cell[a] += step[a];
@@ -121,8 +129,11 @@ void SimulatedLidar::scan(const Vec3& origin, double yaw, Scan& out, double stam
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3& dir = directions_[i];
       const Vec3 d(c * dir.x() - s * dir.y(), s * dir.x() + c * dir.y(), dir.z());
-      const double t = castRay(origin, d);
-      if (t >= 0.0 && t < config_.min_range) {
+      CellState hit = CellState::kOccupied;
+      const double t = castRay(origin, d, &hit);
+      // Blind-zone returns, and rays that end in never-observed space without a return.
+      if ((t >= 0.0 && t < config_.min_range) ||
+          (t >= 0.0 && hit == CellState::kUnknown && !config_.unknown_returns)) {
         out.points[i] = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
       } else {
         out.points[i] = origin + (t >= 0.0 ? t + kInsideNudge : miss_distance_) * d;
@@ -151,6 +162,11 @@ void SimulatedLidar::scan(const Vec3& origin, double yaw, Scan& out, double stam
     out.points[kept++] = p;
   }
   out.points.resize(kept);
+}
+
+LidarConfig lidarConfigFor(const world::GroundTruth& truth, LidarConfig base) {
+  base.unknown_returns = truth.unknownCells() != world::UnknownCells::kUnobserved;
+  return base;
 }
 
 }  // namespace gg::sensor

@@ -25,7 +25,7 @@ PlanSession::PlanSession(const world::GroundTruth& truth, const PlanSessionOptio
                                              map::chooseFrameOrigin(truth.bounds(), options.map));
   sensor_ = map::standingSensorPosition(*map_, robot, truth.start().x, truth.start().y,
                                         floor_.start_ground_z);
-  sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());
+  sensor::SimulatedLidar lidar(truth.grid(), sensor::lidarConfigFor(truth));
   sensor::Scan scan;
   for (int i = 0; i < options.scans; ++i) {
     lidar.scan(sensor_, truth.start().yaw, scan, i * lidar.scanPeriod());

@@ -36,7 +36,7 @@ Command addScanCommand(CLI::App& app) {
                           map::chooseFrameOrigin(truth.bounds(), map::MapConfig()));
     const Vec3 sensor = map::standingSensorPosition(map, robot, truth.start().x, truth.start().y,
                                                     floor.start_ground_z);
-    sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());
+    sensor::SimulatedLidar lidar(truth.grid(), sensor::lidarConfigFor(truth));
     sensor::Scan scan;
     std::vector<double> ms;
     for (int i = 0; i < *scans; ++i) {

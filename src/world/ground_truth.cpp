@@ -50,7 +50,19 @@ void GroundTruth::writeOctree(const std::string& path) const {
   map::writeOctreeFile(*toOctree(), frameOrigin(), path);
 }
 
-GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_occupied,
+const char* toString(UnknownCells u) {
+  switch (u) {
+    case UnknownCells::kUnobserved:
+      return "unobserved";
+    case UnknownCells::kOpaque:
+      return "occupied";
+    case UnknownCells::kFree:
+      return "free";
+  }
+  return "invalid";
+}
+
+GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unknown,
                                   const std::string& name, const Pose2& start,
                                   std::optional<double> start_probe_z) {
   if (tree.size() == 0) throw InputError(name + ": the octree is empty");
@@ -60,7 +72,7 @@ GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_o
   const double res = tree.getResolution();
   // One spare cell on every side keeps rays that leave the known volume inside the grid.
   DenseGrid grid(res, Vec3(x0 - res, y0 - res, z0 - res), Vec3(x1 + res, y1 + res, z1 + res),
-                 unknown_is_occupied ? CellState::kUnknown : CellState::kFree);
+                 unknown == UnknownCells::kFree ? CellState::kFree : CellState::kUnknown);
   const Index3& d = grid.dims();
   // The spare border is not observed: it is empty so that rays and the flood fill end cleanly.
   for (int k = 0; k < d.z(); ++k) {
@@ -87,7 +99,9 @@ GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_o
       }
     }
   }
-  return GroundTruth(name, std::move(grid), start, start_probe_z);
+  GroundTruth truth(name, std::move(grid), start, start_probe_z);
+  truth.setUnknownCells(unknown);
+  return truth;
 }
 
 }  // namespace gg::world

@@ -12,12 +12,14 @@
 namespace gg::world {
 namespace {
 
-bool solid(CellState s) { return s != CellState::kFree; }
-
 class FloorSearch {
  public:
-  FloorSearch(const DenseGrid& grid, const map::RobotConfig& robot)
-      : grid_(grid), robot_(robot), res_(grid.resolution()), tol_(0.5 * grid.resolution()) {
+  FloorSearch(const DenseGrid& grid, const map::RobotConfig& robot, UnknownCells unknown)
+      : grid_(grid),
+        robot_(robot),
+        res_(grid.resolution()),
+        tol_(0.5 * grid.resolution()),
+        unknown_solid_(unknown != UnknownCells::kUnobserved) {
     const int reach = static_cast<int>(std::floor(robot.footprintRadius() / res_ + 1e-9));
     const double r2 = robot.footprintRadius() * robot.footprintRadius() + 1e-9;
     for (int dj = -reach; dj <= reach; ++dj) {
@@ -27,19 +29,30 @@ class FloorSearch {
     }
   }
 
+  // Whether a cell is an obstacle or ground: occupied always, never-observed unless the policy
+  // is UnknownCells::kUnobserved (then only the map's own observed cells decide).
+  bool solid(CellState s) const {
+    return s == CellState::kOccupied || (s == CellState::kUnknown && unknown_solid_);
+  }
+
   // Ground under column (i, j) within +-(max_step + tol) of ref: the top of the first solid cell
-  // going down. NaN when the column is free throughout (a drop), +inf when it is solid at the top.
+  // going down. NaN when the column is free throughout (a drop), +inf when it is solid at the top,
+  // -inf when no solid cell is found but never-observed cells are (an unobserved floor column).
   double columnGround(int i, int j, double ref) const {
     const double reach = robot_.max_step + tol_;
     const int ktop = grid_.globalIndex(Vec3(0, 0, ref + reach)).z() - grid_.origin().z();
     const int kbot = grid_.globalIndex(Vec3(0, 0, ref - reach)).z() - grid_.origin().z();
+    bool unobserved = false;
     for (int k = ktop; k >= kbot; --k) {
-      if (solid(grid_.atOr(Index3(i, j, k), CellState::kFree))) {
+      const CellState c = grid_.atOr(Index3(i, j, k), CellState::kFree);
+      if (solid(c)) {
         if (k == ktop) return std::numeric_limits<double>::infinity();
         return grid_.cellMin(Index3(i, j, k)).z() + res_;
       }
+      unobserved = unobserved || c == CellState::kUnknown;
     }
-    return std::numeric_limits<double>::quiet_NaN();
+    return unobserved ? -std::numeric_limits<double>::infinity()
+                      : std::numeric_limits<double>::quiet_NaN();
   }
 
   // Ground of the robot standing at column (i, j), or NaN when it cannot stand there.
@@ -64,12 +77,14 @@ class FloorSearch {
       return out;
     };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    std::size_t grounded = 0;
     for (const auto& [di, dj] : footprint_) {
       const int fi = i + di, fj = j + dj;
       if (fi < 0 || fj < 0 || fi >= grid_.dims().x() || fj >= grid_.dims().y()) {
         return fail("the footprint reaches beyond the world's edge");
       }
       const double g = columnGround(fi, fj, ref);
+      if (g == -std::numeric_limits<double>::infinity()) continue;  // unobserved: assumed level
       if (!std::isfinite(g)) {
         if (why == nullptr) return out;
         const Vec3 c = grid_.cellCenter(Index3(fi, fj, 0));
@@ -83,6 +98,18 @@ class FloorSearch {
       }
       lo = std::min(lo, g);
       hi = std::max(hi, g);
+      ++grounded;
+    }
+    // As the classifier's assume_level rule: enough of the footprint must have observed ground.
+    const std::size_t needed = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(robot_.min_floor_support * footprint_.size())));
+    if (grounded < needed) {
+      if (why == nullptr) return out;
+      std::snprintf(buf, sizeof buf,
+                    "unobserved floor: only %zu of %zu footprint columns have observed ground "
+                    "(need %zu)",
+                    grounded, footprint_.size(), needed);
+      return fail(buf);
     }
     if (robot_.terrainTooRough(hi - lo, tol_)) {
       if (why == nullptr) return out;
@@ -128,6 +155,7 @@ class FloorSearch {
   const map::RobotConfig& robot_;
   double res_;
   double tol_;
+  bool unknown_solid_;
   std::vector<std::pair<int, int>> footprint_;
 };
 
@@ -164,7 +192,7 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
     throw ConfigError(os.str());
   }
   const int si = column->x(), sj = column->y();
-  FloorSearch search(grid, robot);
+  FloorSearch search(grid, robot, truth.unknownCells());
   // The start's ground. With a probe height: the first surface below it (a chosen storey).
   // Without one (real maps carry no start height): the lowest standable surface of the column.
   double start_ground = std::numeric_limits<double>::quiet_NaN();
@@ -178,12 +206,12 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
          << "]; pass --probe-z with a height between the start's floor and anything above it";
       throw ConfigError(os.str());
     }
-    if (solid(grid.at(*start))) {
+    if (search.solid(grid.at(*start))) {
       throw ConfigError(where.str() +
                         " is inside an obstacle at the probe height z = " + metres(*probe));
     }
     for (int k = start->z(); k >= 0; --k) {
-      if (solid(grid.at(Index3(si, sj, k)))) {
+      if (search.solid(grid.at(Index3(si, sj, k)))) {
         start_ground = grid.cellMin(Index3(si, sj, k)).z() + res;
         break;
       }
@@ -203,8 +231,8 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
     double first_surface = std::numeric_limits<double>::quiet_NaN();
     int surfaces = 0;
     for (int k = 0; k < grid.dims().z() && !std::isfinite(g0); ++k) {
-      const bool here = solid(grid.at(Index3(si, sj, k)));
-      const bool above = k + 1 < grid.dims().z() && solid(grid.at(Index3(si, sj, k + 1)));
+      const bool here = search.solid(grid.at(Index3(si, sj, k)));
+      const bool above = k + 1 < grid.dims().z() && search.solid(grid.at(Index3(si, sj, k + 1)));
       if (!here || above) continue;
       const double surface = grid.cellMin(Index3(si, sj, k)).z() + res;
       // The top of the grid is the outside of the data (an octree's opaque unobserved mass has
@@ -238,10 +266,10 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
   for (int j = 0; j < out.ny; ++j) {
     for (int i = 0; i < out.nx; ++i) {
       const double g = search.columnGround(i, j, start_ground);
-      bool obstacle = std::isinf(g);
+      bool obstacle = g == std::numeric_limits<double>::infinity();
       for (int k = grid.globalIndex(Vec3(0, 0, z_obst_lo)).z() - grid.origin().z();
            !obstacle && k <= grid.globalIndex(Vec3(0, 0, z_obst_hi)).z() - grid.origin().z(); ++k) {
-        obstacle = solid(grid.atOr(Index3(i, j, k), CellState::kFree));
+        obstacle = search.solid(grid.atOr(Index3(i, j, k), CellState::kFree));
       }
       out.columns[out.index(i, j)] = obstacle        ? FloorAnalysis::Column::kObstacle
                                      : std::isnan(g) ? FloorAnalysis::Column::kNoFloor

@@ -126,5 +126,37 @@ TEST(LidarTest, UnobservedSpaceIsUnknownToTheClassifier) {
   EXPECT_EQ(classifier.classify(Vec3(2.0, 0.0, 0.75)).state, map::StateClass::kUnknown);
 }
 
+// Never-observed ground-truth cells: an opaque return under `occupied`, no return at all under
+// `unobserved` (the robot learns nothing from what the map's maker never saw).
+TEST(LidarUnknownCellsTest, UnknownCellsReturnOnlyWhenOpaque) {
+  world::DenseGrid grid(0.1, Vec3(-5.0, -5.0, -1.0), Vec3(5.0, 5.0, 2.0), CellState::kFree);
+  for (int i = 0; i < grid.dims().x(); ++i) {
+    for (int j = 0; j < grid.dims().y(); ++j) {
+      for (int k = 0; k < grid.dims().z(); ++k) {
+        const Vec3 c = grid.cellCenter(world::Index3(i, j, k));
+        if (c.x() > 3.0) grid.set(world::Index3(i, j, k), CellState::kUnknown);
+      }
+    }
+  }
+  const world::GroundTruth truth("unknown_wall", grid, Pose2{0.0, 0.0, 0.0}, 0.75);
+  LidarConfig opaque;
+  opaque.num_beams = 1;
+  opaque.vertical_min_deg = opaque.vertical_max_deg = 0.0;
+  opaque.horizontal_samples = 4;  // +x (the unknown wall), +y, -x, -y (misses)
+  LidarConfig silent = opaque;
+  silent.unknown_returns = false;
+  Scan a, b;
+  SimulatedLidar(grid, opaque).scan(Vec3(0.0, 0.0, 0.5), 0.0, a);
+  SimulatedLidar(grid, silent).scan(Vec3(0.0, 0.0, 0.5), 0.0, b);
+  EXPECT_EQ(a.points.size(), 4u);
+  EXPECT_EQ(a.hits, 1u);
+  EXPECT_EQ(b.points.size(), 3u);  // the ray into unknown space gives no point
+  EXPECT_EQ(b.hits, 0u);
+  world::GroundTruth scanned = truth;
+  scanned.setUnknownCells(world::UnknownCells::kUnobserved);
+  EXPECT_FALSE(lidarConfigFor(scanned).unknown_returns);
+  EXPECT_TRUE(lidarConfigFor(truth).unknown_returns);
+}
+
 }  // namespace
 }  // namespace gg::sensor

@@ -241,5 +241,42 @@ TEST(WorldBuilderTest, NotStandableStartsSayWhy) {
   }
 }
 
+// A scanned floor with the defects of real data: a never-observed hole in the floor and a
+// never-observed speckle cell at body height. Under `unobserved` the map's own observed cells
+// decide (the hole is unobserved floor, the speckle is no obstacle); under `occupied` both are
+// solid; under `free` the hole is a drop.
+TEST(UnknownCellsTest, ScannedFloorWithHolesAndSpeckle) {
+  octomap::OcTree tree(0.1);
+  for (double x = 0.05; x < 6.0; x += 0.1) {
+    for (double y = 0.05; y < 3.0; y += 0.1) {
+      const bool hole = x > 2.0 && x < 2.4 && y > 1.0 && y < 2.0;
+      if (!hole) tree.updateNode(x, y, -0.05, true);
+      for (double z = 0.05; z < 2.0; z += 0.1) {
+        const bool speckle = std::abs(x - 4.05) < 0.01 && std::abs(y - 1.55) < 0.01 && z < 0.5;
+        if (!speckle) tree.updateNode(x, y, z, false);
+      }
+    }
+  }
+  const Pose2 start{1.0, 1.5, 0.0};
+  const auto area = [&](UnknownCells u) {
+    return analyzeFloor(groundTruthFromOctree(tree, u, "scan", start, std::nullopt),
+                        map::RobotConfig())
+        .reachable_area_m2;
+  };
+  const double unobserved = area(UnknownCells::kUnobserved);
+  const double opaque = area(UnknownCells::kOpaque);
+  const double free = area(UnknownCells::kFree);
+  // The hole and the speckle only lose area under the other two policies.
+  EXPECT_GT(unobserved, opaque);
+  EXPECT_GT(unobserved, free);
+  // Under unobserved the robot reaches the far end, past both defects.
+  const GroundTruth t =
+      groundTruthFromOctree(tree, UnknownCells::kUnobserved, "scan", start, std::nullopt);
+  const FloorAnalysis f = analyzeFloor(t, map::RobotConfig());
+  const auto far = t.grid().localIndex(Vec3(5.5, 1.5, 0.5));
+  ASSERT_TRUE(far.has_value());
+  EXPECT_EQ(f.reachable[f.index(far->x(), far->y())], 1);
+}
+
 }  // namespace
 }  // namespace gg::world

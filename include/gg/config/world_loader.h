@@ -23,8 +23,9 @@ struct WorldOverrides {
 };
 
 /// Loads a ground truth from a YAML world (primitives, or a `source` file), an octree file
-/// (.bt, .ot; unknown cells opaque) or a mesh (.stl, .obj, .ply; surface voxels at 0.1 m).
-/// Octree and mesh files need overrides.start, as they carry no start pose.
+/// (.bt, .ot; never-observed cells as `source.unknown: auto`: unobserved in a scan's octree,
+/// free in a file that stores only occupied cells) or a mesh (.stl, .obj, .ply; surface voxels at
+/// 0.1 m). Octree and mesh files need overrides.start, as they carry no start pose.
 /// @throws InputError or ConfigError naming the file and the problem.
 world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& overrides = {});
 

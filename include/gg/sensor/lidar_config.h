@@ -14,6 +14,10 @@ struct LidarConfig {
   double min_range = 0.1;           ///< Returns closer than this are dropped (blind zone, m).
   double rate_hz = 5.0;             ///< Scans per second of simulated time.
   int threads = 2;                  ///< Threads that cast the rays of one scan.
+  /// Whether a ray that reaches a never-observed (kUnknown) ground-truth cell returns a hit
+  /// there (opaque, world::UnknownCells::kOpaque) or ends without a return and gives no point
+  /// (world::UnknownCells::kUnobserved). See unknownReturnsFor().
+  bool unknown_returns = true;
 
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;

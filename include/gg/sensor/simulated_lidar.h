@@ -7,6 +7,7 @@
 #include "gg/common/types.h"
 #include "gg/sensor/lidar_config.h"
 #include "gg/world/dense_grid.h"
+#include "gg/world/ground_truth.h"
 
 namespace gg::sensor {
 
@@ -24,9 +25,10 @@ struct Scan {
 /// Ray-casts a LiDAR beam pattern into a ground-truth grid with a 3-D DDA (Amanatides-Woo).
 ///
 /// A ray ends at the first cell that is occupied or unknown (real-data ground truth keeps
-/// never-observed cells opaque); the hit point is where the ray enters that cell, nudged 1e-4 m
-/// inside so that it falls into the same cell of a coarser, aligned map. Deterministic and
-/// noiseless. Thread safety: scan() is const and may run concurrently on distinct outputs.
+/// never-observed cells; LidarConfig::unknown_returns says whether they return); the hit point is
+/// where the ray enters that cell, nudged 1e-4 m inside so that it falls into the same cell of a
+/// coarser, aligned map. Deterministic and noiseless. Thread safety: scan() is const and may run
+/// concurrently on distinct outputs.
 class SimulatedLidar {
  public:
   using Config = LidarConfig;
@@ -48,6 +50,8 @@ class SimulatedLidar {
 
   /// Casts one ray; returns the hit distance or a negative value for a miss within max_range.
   double castRay(const Vec3& origin, const Vec3& unit_direction) const;
+  /// As castRay, and reports the state of the cell hit (occupied or unknown).
+  double castRay(const Vec3& origin, const Vec3& unit_direction, CellState* hit) const;
 
  private:
   const world::DenseGrid& grid_;
@@ -55,6 +59,10 @@ class SimulatedLidar {
   std::vector<Vec3> directions_;  // sensor-frame unit vectors, beam-major
   double miss_distance_;
 };
+
+/// `base` with unknown_returns set from the ground truth's never-observed-cell policy: rays
+/// return from unknown cells unless the policy is world::UnknownCells::kUnobserved.
+LidarConfig lidarConfigFor(const world::GroundTruth& truth, LidarConfig base = LidarConfig());
 
 }  // namespace gg::sensor
 

@@ -1,6 +1,7 @@
 #ifndef GG_WORLD_GROUND_TRUTH_H_
 #define GG_WORLD_GROUND_TRUTH_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,24 @@ class OcTree;
 }
 
 namespace gg::world {
+
+/// What the never-observed cells of a real-data octree are in the simulation (`source.unknown`).
+enum class UnknownCells : std::uint8_t {
+  /// Recommended for scanned maps: unknown to the robot, as to the map's maker. A LiDAR ray
+  /// that reaches one ends there without a return (no point: the robot learns nothing there),
+  /// and the flood fill lets the map's own observed cells decide: only occupied cells are
+  /// obstacles or ground, a column without observed ground is unobserved floor, assumed level
+  /// while enough of the footprint has observed ground (RobotConfig::min_floor_support, as the
+  /// classifier's assume_level). Floor holes and speckle of a real scan neither block nor drop.
+  kUnobserved,
+  /// Solid for the LiDAR (an opaque return) and the flood fill: a closed, pessimistic building.
+  kOpaque,
+  /// Free: for octrees that store only occupied cells (graphgain's own ground_truth.bt).
+  kFree
+};
+
+/// "unobserved", "occupied" (kOpaque, the YAML spelling) or "free".
+const char* toString(UnknownCells u);
 
 /// The simulated world: a dense voxel grid (what the LiDAR ray-casts), the start pose and a
 /// height hint for the start's sensor. Unknown cells can only come from real-data files; the
@@ -31,6 +50,9 @@ class GroundTruth {
   const DenseGrid& grid() const { return grid_; }
   const Pose2& start() const { return start_; }
   const std::optional<double>& startProbeZ() const { return start_probe_z_; }
+  /// What the grid's kUnknown cells mean (kOpaque unless set).
+  UnknownCells unknownCells() const { return unknown_cells_; }
+  void setUnknownCells(UnknownCells u) { unknown_cells_ = u; }
   double resolution() const { return grid_.resolution(); }
   Aabb bounds() const { return grid_.bounds(); }
 
@@ -51,14 +73,14 @@ class GroundTruth {
   DenseGrid grid_;
   Pose2 start_;
   std::optional<double> start_probe_z_;
+  UnknownCells unknown_cells_ = UnknownCells::kOpaque;
 };
 
 /// Converts an OctoMap octree into a ground truth; pruned leaves are expanded into grid cells.
-/// @param[in] unknown_is_occupied whether never-observed cells stay kUnknown, which the LiDAR and
-///            the flood fill treat as solid (real scans: the closest
-///            to a closed building), or become free (our own ground_truth.bt files).
+/// Never-observed cells stay kUnknown (kUnobserved, kOpaque) or become free (kFree); the ground
+/// truth records the policy for the LiDAR and the flood fill.
 /// @throws InputError when the tree is empty.
-GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, bool unknown_is_occupied,
+GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unknown,
                                   const std::string& name, const Pose2& start,
                                   std::optional<double> start_probe_z);
 

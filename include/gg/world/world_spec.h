@@ -95,8 +95,11 @@ struct WorldSpec {
   double floor_thickness = 0.2;
   /// Ground truth from a file (.bt/.ot/.stl/.obj/.ply) instead of, or below, the primitives.
   std::string source_file;
-  bool source_unknown_is_occupied = true;  ///< For octree files: unknown cells block rays.
-  bool source_solid = false;               ///< For meshes: fill closed volumes.
+  /// For octree files: what never-observed cells are (`source.unknown`): auto (default:
+  /// unobserved for a scan's octree, free for a file without any free cell, such as
+  /// ground_truth.bt), unobserved, occupied (opaque) or free. See world::UnknownCells.
+  std::string source_unknown = "auto";
+  bool source_solid = false;  ///< For meshes: fill closed volumes.
   bool has_floor = true;
   std::vector<WallSpec> walls;
   std::vector<BoxSpec> boxes;
