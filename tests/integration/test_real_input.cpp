@@ -151,9 +151,11 @@ struct Outcome {
   double best_gain = 0.0;
 };
 
-Outcome planRoomAt(const Vec2& centre) {
+Outcome planRoomAt(const Vec2& centre, gain::GainMethod method) {
   const world::GroundTruth truth = world::buildWorld(room(0.0, centre, 5.0));
-  PlanSession s(truth, defaults());
+  PlanSessionOptions options = defaults();
+  options.planner.gain.method = method;
+  PlanSession s(truth, options);
   EXPECT_EQ(s.startState().state, StateClass::kFree)
       << map::describe(s.startState(), s.classifier().robot());
   s.plan();
@@ -169,15 +171,18 @@ Outcome planRoomAt(const Vec2& centre) {
 }
 
 TEST(FarCoordinatesTest, RoomAtTenKilometresAndAtUtmPlansAsAtTheOrigin) {
-  const Outcome origin = planRoomAt(Vec2(0.0, 0.0));
-  EXPECT_GT(origin.failures[static_cast<int>(PointLabel::kOccupied)], 0u);
-  // Centres on the 3 m frame quantum (0.3 m map), so the shifted frame is the origin's frame.
-  for (const Vec2& c : {Vec2(9999.0, 9999.0), Vec2(500001.0, 5000001.0)}) {
-    const Outcome far = planRoomAt(c);
-    EXPECT_EQ(far.nodes, origin.nodes) << c.transpose();
-    for (int l = 1; l < 4; ++l) EXPECT_EQ(far.failures[l], origin.failures[l]) << c.transpose();
-    EXPECT_EQ(far.best, origin.best) << c.transpose();
-    EXPECT_NEAR(far.best_gain, origin.best_gain, 1e-6) << c.transpose();
+  for (const gain::GainMethod method : {gain::GainMethod::kGraph, gain::GainMethod::kUnknown}) {
+    const Outcome origin = planRoomAt(Vec2(0.0, 0.0), method);
+    EXPECT_GT(origin.failures[static_cast<int>(PointLabel::kOccupied)], 0u);
+    EXPECT_GT(origin.best_gain, 0.0);
+    // Centres on the 3 m frame quantum (0.3 m map), so the shifted frame is the origin's frame.
+    for (const Vec2& c : {Vec2(9999.0, 9999.0), Vec2(500001.0, 5000001.0)}) {
+      const Outcome far = planRoomAt(c, method);
+      EXPECT_EQ(far.nodes, origin.nodes) << c.transpose();
+      for (int l = 1; l < 4; ++l) EXPECT_EQ(far.failures[l], origin.failures[l]) << c.transpose();
+      EXPECT_EQ(far.best, origin.best) << c.transpose();
+      EXPECT_NEAR(far.best_gain, origin.best_gain, 1e-6) << c.transpose();
+    }
   }
 }
 
