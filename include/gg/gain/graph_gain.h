@@ -36,7 +36,8 @@ namespace gg::gain {
 ///   through a vertex or along an edge, and the edges through a viewpoint on the boundary),
 ///   cells on the boundary never count (Algorithm 3's PNPOLY counts some, by edge
 ///   orientation), the exit rule below applies (Algorithm 4 returns nothing, i.e. no gain, when
-///   no edge passes its test), and Algorithm 4 starts with the closing edge (P_0, P_{n-1}).
+///   no edge passes its test), and Algorithm 4's loop over (P_i, P_{i-1}) starts with the
+///   closing edge (P_0, P_{n-1}) when read as PNPOLY's loop.
 ///   tests/gain/paper_literal_gain.h is Algorithms 3-4 as printed, and test_paper_literal.cpp
 ///   shows case by case where they and the default differ.
 /// - `any`: the cell counts when some crossed edge is passable (the official code).
