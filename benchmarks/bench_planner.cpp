@@ -1,13 +1,16 @@
 // ExplorationRRG throughput on the default world's LiDAR map snapshot, side by side with OMPL's
-// stock RRT using the same validity checker and motion validator, plus the cost split of one
-// extension attempt (sampling, nearest neighbour, motion classification). Build RelWithDebInfo
-// or Release; never benchmark Debug builds.
+// stock RRT using the same validity checker and motion validator, the cost split of one
+// extension attempt (sampling, nearest neighbour, motion classification), and goal mode against
+// RRT on the acceptance test's random queries (tests/planners/goal_problems.h): mean solve time
+// per query and the exact fraction. Build RelWithDebInfo or Release; never benchmark Debug
+// builds.
 #include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "map_snapshot.h"
+#include "planners/goal_problems.h"
 #include <benchmark/benchmark.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
@@ -141,6 +144,38 @@ BENCHMARK(BM_SplitNearestOf200);
 
 void BM_SplitClassifyMotion1m(benchmark::State& state) { bench::classifyMotionLoop(state); }
 BENCHMARK(BM_SplitClassifyMotion1m);
+
+// Goal mode: every query of a problem family once per benchmark iteration; range(0) picks the
+// family, range(1) the planner (0 ExplorationRRG, 1 RRT).
+void BM_GoalQueries(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const int queries = 60;
+  const test::GoalProblem problems[] = {test::circles2d(queries, 1), test::maze2d(queries, 2),
+                                        test::balls3d(queries, 3), test::circlesSE2(queries, 14)};
+  const test::GoalProblem& p = problems[state.range(0)];
+  auto ss = test::goalSetup(
+      p, state.range(1) == 0 ? ob::PlannerAllocator(planners::allocExplorationRRG)
+                             : [](const ob::SpaceInformationPtr& si) {
+                                 return ob::PlannerPtr(std::make_shared<ompl::geometric::RRT>(si));
+                               });
+  double seconds = 0.0;
+  int exact = 0, runs = 0;
+  for (auto _ : state) {
+    for (const auto& q : p.queries) {
+      const test::QueryOutcome o = test::runQuery(*ss, q.first, q.second, 1.0);
+      seconds += o.seconds;
+      exact += o.exact ? 1 : 0;
+      ++runs;
+    }
+  }
+  state.SetLabel(p.name + (state.range(1) == 0 ? " ExplorationRRG" : " RRT"));
+  state.counters["mean_query_ms"] = 1e3 * seconds / runs;
+  state.counters["exact_fraction"] = static_cast<double>(exact) / runs;
+}
+BENCHMARK(BM_GoalQueries)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 }  // namespace
 

@@ -1,8 +1,6 @@
 #include "gg/planners/exploration_rrg.h"
 
 #include <cmath>
-#include <limits>
-#include <queue>
 #include <string>
 
 #include <ompl/base/PlannerData.h>
@@ -54,6 +52,12 @@ ExplorationRRG::ExplorationRRG(const ob::SpaceInformationPtr& si)
                        &ExplorationRRG::getGoalBias, "0.:.05:1.");
   declareParam<double>("sample_radius", this, &ExplorationRRG::setSampleRadius,
                        &ExplorationRRG::getSampleRadius, "0.:1.:100.");
+  declareParam<unsigned>("saturation_attempts", this, &ExplorationRRG::setSaturationAttempts,
+                         &ExplorationRRG::getSaturationAttempts, "1:100:100000");
+  declareParam<bool>("merge_failures", this, &ExplorationRRG::setMergeFailures,
+                     &ExplorationRRG::getMergeFailures, "0,1");
+  declareParam<double>("carried_vch_margin", this, &ExplorationRRG::setCarriedVchMargin,
+                       &ExplorationRRG::getCarriedVchMargin, "0.:0.5:20.");
 
   // Read from another thread by Benchmark's progress sampling, hence atomics.
   addPlannerProgressProperty("iterations INTEGER",
@@ -109,6 +113,15 @@ void ExplorationRRG::setSampleRadius(double v) {
   sample_radius_ = v;
 }
 
+void ExplorationRRG::setSaturationAttempts(unsigned v) {
+  require(v >= 1, "saturation_attempts", v, "must be >= 1");
+  saturation_attempts_ = v;
+}
+void ExplorationRRG::setCarriedVchMargin(double v) {
+  require(std::isfinite(v) && v >= 0.0, "carried_vch_margin", v, "must be finite and >= 0");
+  carried_vch_margin_ = v;
+}
+
 void ExplorationRRG::validateParameters() const {
   if (max_extension_ > 0.0 && min_extension_ > max_extension_) {
     throw ompl::Exception("ExplorationRRG: min_extension (" + std::to_string(min_extension_) +
@@ -133,15 +146,22 @@ void ExplorationRRG::setup() {
   sc.configurePlannerRange(max_ext_);
   min_ext_ = min_extension_ > 0.0 ? min_extension_ : (map_mode ? 0.8 : 0.0);
   min_ext_ = std::min(min_ext_, max_ext_);
-  radius_ = connection_radius_ > 0.0 ? connection_radius_ : (map_mode ? 3.0 : 3.0 * max_ext_);
   spacing_ = min_vertex_spacing_ > 0.0 ? min_vertex_spacing_ : (map_mode ? 0.8 : 0.0);
   disc_ = sample_radius_ > 0.0 ? sample_radius_ : std::hypot(window_half_x_, window_half_y_);
   if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node*>(this));
-  nn_->setDistanceFunction([this](const Node* a, const Node* b) { return positionDistance(a, b); });
+  nn_->setDistanceFunction([this](const Node* a, const Node* b) { return nodeDistance(a, b); });
 }
 
-double ExplorationRRG::positionDistance(const Node* a, const Node* b) const {
-  if (adapter_ && adapter_->planar()) return (a->position - b->position).head<2>().norm();
+double ExplorationRRG::nodeDistance(const Node* a, const Node* b) const {
+  // The planar graph of exploration mode measures x, y only (the terrain sets the height).
+  if (pinned_) return (a->position - b->position).head<2>().norm();
+  return si_->distance(a->state, b->state);
+}
+
+double ExplorationRRG::edgeLength(const Node* a, const Node* b) const {
+  // Exploration mode: the ranker's metric (3-D distance of the positions); goal mode: the state
+  // space's metric, which the goal's distance also uses.
+  if (ranker_) return (a->position - b->position).norm();
   return si_->distance(a->state, b->state);
 }
 
@@ -151,88 +171,50 @@ void ExplorationRRG::freeMemory() {
     delete n;
   }
   nodes_.clear();
+  xy_.clear();
   for (ob::State* s : failure_states_) si_->freeState(s);
   failure_states_.clear();
+  failure_yaw_.clear();
+}
+
+void ExplorationRRG::clearGraph() {
+  freeMemory();
+  if (nn_) nn_->clear();
+  tree_ = ExplorationTree();
+  scores_.clear();
+  scored_nodes_ = 0;
+  iterations_ = 0;
+  failure_count_ = 0;
+  node_count_ = 0;
+  failed_attempts_ = 0;
+  new_nodes_ = 0;
 }
 
 void ExplorationRRG::clear() {
   Planner::clear();
-  freeMemory();
-  if (nn_) nn_->clear();
+  clearGraph();
   sampler_.reset();
-  tree_ = ExplorationTree();
-  predecessor_.clear();
-  scores_.clear();
   seeds_.clear();
-  iterations_ = 0;
-  failure_count_ = 0;
-  node_count_ = 0;
-  new_nodes_ = 0;
-  for (auto& c : failures_by_label_) c = 0;
+  carried_.clear();
 }
 
-int ExplorationRRG::addNode(ob::State* state, int parent, const Vec3& position) {
-  auto* n = new Node;
-  n->state = state;
-  n->index = static_cast<int>(nodes_.size());
-  n->parent = parent;
-  n->position = position;
-  nodes_.push_back(n);
-  nn_->add(n);
-  if (parent >= 0) {
-    n->neighbours.push_back(parent);
-    nodes_[parent]->neighbours.push_back(n->index);
-  }
-  node_count_ = nodes_.size();
-  return n->index;
+std::vector<VchPoint> ExplorationRRG::getVch() const {
+  std::vector<VchPoint> points;
+  points.reserve(nodes_.size() + tree_.failures.size());
+  for (const Node* n : nodes_) points.push_back({n->position, PointLabel::kSuccessful});
+  for (const ExpansionFailure& f : tree_.failures) points.push_back({f.position, f.label});
+  return points;
 }
 
-void ExplorationRRG::recordFailure(const Vec3& position, PointLabel label, int parent,
-                                   double fraction, const ob::State* like) {
-  ob::State* s = si_->cloneState(like);
-  adapter_->setPosition(s, position);
-  failure_states_.push_back(s);
-  tree_.failures.push_back({position, label, parent, fraction});
-  ++failures_by_label_[static_cast<int>(label)];
-  ++failure_count_;
-}
-
-std::vector<double> ExplorationRRG::shortestCosts(std::vector<int>* previous) const {
-  // Dijkstra over the graph from the root with edge length = positionDistance.
-  std::vector<double> cost(nodes_.size(), std::numeric_limits<double>::infinity());
-  if (previous != nullptr) previous->assign(nodes_.size(), -1);
-  if (nodes_.empty()) return cost;
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  cost[0] = 0.0;
-  open.emplace(0.0, 0);
-  while (!open.empty()) {
-    const auto [c, i] = open.top();
-    open.pop();
-    if (c > cost[i]) continue;
-    for (int j : nodes_[i]->neighbours) {
-      const double nc = c + positionDistance(nodes_[i], nodes_[j]);
-      if (nc < cost[j]) {
-        cost[j] = nc;
-        if (previous != nullptr) (*previous)[j] = i;
-        open.emplace(nc, j);
-      }
-    }
-  }
-  return cost;
-}
-
-void ExplorationRRG::rebuildTree() {
-  const std::vector<double> cost = shortestCosts(&predecessor_);
-  tree_.nodes.clear();
-  tree_.edges.clear();
-  tree_.root = 0;
-  for (const Node* n : nodes_) {
-    tree_.nodes.push_back({n->position, n->parent, cost[n->index]});
-    for (int j : n->neighbours) {
-      if (n->index < j) tree_.edges.emplace_back(n->index, j);
-    }
-  }
+void ExplorationRRG::carryOver() {
+  std::vector<Vec3> seeds;
+  seeds.reserve(nodes_.size());
+  for (const Node* n : nodes_) seeds.push_back(n->position);
+  std::vector<VchPoint> vch = getVch();
+  clearGraph();
+  pis_.restart();  // the next solve() takes the (new) start of the problem definition again
+  seeds_ = std::move(seeds);
+  carried_ = std::move(vch);
 }
 
 void ExplorationRRG::getPlannerData(ob::PlannerData& data) const {
@@ -251,15 +233,33 @@ void ExplorationRRG::getPlannerData(ob::PlannerData& data) const {
                    ob::PlannerDataVertex(nodes_[j]->state, kNodeTag));
     }
   }
-  for (std::size_t i = 0; i < failure_states_.size(); ++i) {
-    data.addVertex(
-        ob::PlannerDataVertex(failure_states_[i], static_cast<int>(tree_.failures[i].label)));
+  std::size_t by_label[4] = {0, 0, 0, 0}, carried = 0;
+  while (failure_states_.size() < tree_.failures.size()) {
+    failure_states_.push_back(si_->allocState());
+  }
+  for (std::size_t i = 0; i < tree_.failures.size(); ++i) {
+    const ExpansionFailure& f = tree_.failures[i];
+    // A record's state: the root's state at the failure's position and heading.
+    si_->copyState(failure_states_[i], nodes_[0]->state);
+    adapter_->setPosition(failure_states_[i], f.position);
+    adapter_->setYaw(failure_states_[i], failure_yaw_[i]);
+    const int label = static_cast<int>(f.label) & 3;
+    if (f.parent < 0) {
+      ++carried;
+      data.addVertex(ob::PlannerDataVertex(failure_states_[i], kCarriedTagOffset + label));
+    } else {
+      ++by_label[label];
+      data.addVertex(ob::PlannerDataVertex(failure_states_[i], label));
+    }
   }
   data.properties["graph states INTEGER"] = std::to_string(nodes_.size());
-  data.properties["expansion failures INTEGER"] = std::to_string(failure_states_.size());
-  data.properties["occupied failures INTEGER"] = std::to_string(failures_by_label_[1]);
-  data.properties["unknown failures INTEGER"] = std::to_string(failures_by_label_[2]);
-  data.properties["beyond window failures INTEGER"] = std::to_string(failures_by_label_[3]);
+  data.properties["expansion failures INTEGER"] =
+      std::to_string(by_label[1] + by_label[2] + by_label[3]);
+  data.properties["occupied failures INTEGER"] = std::to_string(by_label[1]);
+  data.properties["unknown failures INTEGER"] = std::to_string(by_label[2]);
+  data.properties["beyond window failures INTEGER"] = std::to_string(by_label[3]);
+  data.properties["failed attempts INTEGER"] = std::to_string(failed_attempts_);
+  data.properties["carried vch points INTEGER"] = std::to_string(carried);
 }
 
 ob::PlannerPtr allocExplorationRRG(const ob::SpaceInformationPtr& si) {

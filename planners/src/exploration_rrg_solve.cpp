@@ -1,8 +1,9 @@
-// ExplorationRRG: the growth loop (solve), one extension attempt, seed re-use and the solution.
+// ExplorationRRG: the growth loop (solve), its stopping rules, the graph's shortest paths and
+// the solution.
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
+#include <queue>
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -14,156 +15,107 @@ namespace gg::planners {
 
 namespace ob = ompl::base;
 
-namespace {
-
-PointLabel labelOf(map::StateClass c) {
-  switch (c) {
-    case map::StateClass::kUnknown:
-      return PointLabel::kUnknown;
-    case map::StateClass::kOutsideWindow:
-      return PointLabel::kBeyondWindow;
-    default:
-      return PointLabel::kOccupied;
-  }
-}
-
-}  // namespace
-
-bool ExplorationRRG::insideWindow(const Vec3& p) const {
-  return std::abs(p.x() - root_position_.x()) <= window_half_x_ &&
-         std::abs(p.y() - root_position_.y()) <= window_half_y_;
-}
-
-void ExplorationRRG::sampleInWindow(ob::State* out) {
-  sampler_->sampleUniform(out);
-  if (!ranker_ || !adapter_->planar()) return;
-  // Uniform in the disc around the root (DSVP: radius = half the window diagonal), so targets
-  // near the window's edge fall outside it and are recorded as beyond-window failures.
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const double r = disc_ * std::sqrt(rng_.uniform01());
-    const double a = rng_.uniformReal(-M_PI, M_PI);
-    const Vec3 p(root_position_.x() + r * std::cos(a), root_position_.y() + r * std::sin(a),
-                 root_position_.z());
-    adapter_->setPosition(out, p);
-    adapter_->setYaw(out, rng_.uniformReal(-M_PI, M_PI));
-    if (si_->satisfiesBounds(out)) return;
-  }
-  sampler_->sampleUniform(out);
-}
-
-ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* scratch) {
-  Node query;
-  query.state = sample;
-  query.position = adapter_->position(sample);
-  Node* near = nn_->nearest(&query);
-  const bool planar = adapter_->planar();
-  if (planar) query.position.z() = near->position.z();
-  const double d = positionDistance(near, &query);
-  const double min_ext = ranker_ ? min_ext_ : 0.0;
-  if (d < std::max(min_ext, 1e-9)) return Extension::kSkipped;
-  // Steer: at most max_extension toward the sample (in x, y for planar spaces).
-  si_->getStateSpace()->interpolate(near->state, sample, std::min(1.0, max_ext_ / d), scratch);
-  Vec3 target = adapter_->position(scratch);
-  if (planar) {
-    target.z() = near->position.z();
-    adapter_->setPosition(scratch, target);
-  }
-  if (ranker_ && planar && !insideWindow(target)) {
-    recordFailure(target, PointLabel::kBeyondWindow, near->index, 1.0, scratch);
-    return Extension::kFailed;
-  }
-  // DSVP's minimum vertex spacing (exploration mode only, like the minimum extension: toward a
-  // goal it would forbid the node that reaches the goal region), tested before the far more
-  // expensive motion check: a target that would not become a node records nothing.
-  if (ranker_ && spacing_ > 0.0) {
-    Node probe;
-    probe.state = scratch;
-    probe.position = target;
-    if (positionDistance(nn_->nearest(&probe), &probe) < spacing_) return Extension::kSkipped;
-  }
-  Vec3 reached = target;
-  if (classifier_ != nullptr) {
-    const map::MotionResult m = classifier_->classifyMotion(near->state, scratch);
-    if (m.state != map::StateClass::kFree) {
-      recordFailure(m.failure_point, labelOf(m.state), near->index, m.fraction, scratch);
-      return Extension::kFailed;
-    }
-    reached = m.last_valid;  // the terrain decides the height of the new node
-  } else {
-    std::pair<ob::State*, double> last_valid(nullptr, 0.0);
-    if (!si_->checkMotion(near->state, scratch, last_valid)) {
-      // A stock checker cannot tell why: every failure counts as occupied.
-      const Vec3 p = near->position + last_valid.second * (target - near->position);
-      recordFailure(p, PointLabel::kOccupied, near->index, last_valid.second, scratch);
-      return Extension::kFailed;
-    }
-  }
-  adapter_->setPosition(scratch, reached);
-  ob::State* s = si_->cloneState(scratch);
-  const int idx = addNode(s, near->index, reached);
-  connectNeighbours(idx);
-  ++new_nodes_;
-  return Extension::kAdded;
-}
-
-void ExplorationRRG::connectNeighbours(int idx) {
-  Node* n = nodes_[idx];
-  std::vector<Node*> nbrs;
-  nn_->nearestR(n, radius_, nbrs);
-  for (Node* m : nbrs) {
-    if (m == n ||
-        std::find(n->neighbours.begin(), n->neighbours.end(), m->index) != n->neighbours.end()) {
-      continue;
-    }
-    const bool ok =
-        classifier_ != nullptr
-            ? classifier_->classifyMotion(m->state, n->state).state == map::StateClass::kFree
-            : si_->checkMotion(m->state, n->state);
-    if (!ok) continue;
-    n->neighbours.push_back(m->index);
-    m->neighbours.push_back(idx);
-  }
-}
-
-void ExplorationRRG::reuseSeeds() {
-  // Closest seeds first, so that each can connect to the part of the graph rebuilt before it.
-  std::vector<std::size_t> order(seeds_.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return (seeds_[a] - root_position_).head<2>().squaredNorm() <
-           (seeds_[b] - root_position_).head<2>().squaredNorm();
-  });
-  ob::State* candidate = si_->allocState();
-  for (std::size_t k : order) {
-    const Vec3& p = seeds_[k];
-    if (!adapter_->planar() || !insideWindow(p)) continue;
-    si_->copyState(candidate, nodes_[0]->state);
-    adapter_->setPosition(candidate, p);
-    if (!si_->isValid(candidate)) continue;
-    Node probe;
-    probe.state = candidate;
-    probe.position = p;
-    std::vector<Node*> nbrs;
-    nn_->nearestR(&probe, radius_, nbrs);
-    for (Node* m : nbrs) {
-      Vec3 reached = p;
-      bool ok = false;
-      if (classifier_ != nullptr) {
-        const map::MotionResult r = classifier_->classifyMotion(m->state, candidate);
-        ok = r.state == map::StateClass::kFree;
-        reached = r.last_valid;
-      } else {
-        ok = si_->checkMotion(m->state, candidate);
+std::vector<double> ExplorationRRG::shortestCosts(std::vector<int>* previous, bool with_candidates,
+                                                  int stop_at) const {
+  // Dijkstra over the graph from the root with edge length = edgeLength (the ranker's metric in
+  // exploration mode); with_candidates adds goal mode's unvalidated connections; it stops once
+  // node stop_at is settled (-1: never).
+  std::vector<double> cost(nodes_.size(), std::numeric_limits<double>::infinity());
+  previous->assign(nodes_.size(), -1);
+  if (nodes_.empty()) return cost;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  cost[0] = 0.0;
+  open.emplace(0.0, 0);
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > cost[i]) continue;
+    if (i == stop_at) break;
+    const auto relax = [&](int j) {
+      const double nc = c + edgeLength(nodes_[i], nodes_[j]);
+      if (nc < cost[j]) {
+        cost[j] = nc;
+        (*previous)[j] = i;
+        open.emplace(nc, j);
       }
-      if (!ok) continue;
-      adapter_->setPosition(candidate, reached);
-      const int idx = addNode(si_->cloneState(candidate), m->index, reached);
-      connectNeighbours(idx);
-      break;
+    };
+    for (int j : nodes_[i]->neighbours) relax(j);
+    if (with_candidates) {
+      for (int j : nodes_[i]->candidates) relax(j);
     }
   }
-  si_->freeState(candidate);
-  seeds_.clear();
+  return cost;
+}
+
+bool ExplorationRRG::validateEdge(int a, int b) {
+  Node* na = nodes_[a];
+  Node* nb = nodes_[b];
+  auto& ca = na->candidates;
+  if (std::find(ca.begin(), ca.end(), b) == ca.end()) return true;  // validated already
+  const bool ok = si_->checkMotion(na->state, nb->state);
+  ca.erase(std::find(ca.begin(), ca.end(), b));
+  auto& cb = nb->candidates;
+  cb.erase(std::find(cb.begin(), cb.end(), a));
+  if (ok) {
+    na->neighbours.push_back(b);
+    nb->neighbours.push_back(a);
+  }
+  return ok;
+}
+
+std::vector<int> ExplorationRRG::validatedPath(int target) {
+  // Goal mode: the shortest path over validated and candidate edges, with its candidate edges
+  // checked. If one is invalid, the shortest path over the validated edges (the tree's and the
+  // ones just checked) is used: two Dijkstra searches at most, so the first solution costs
+  // about what RRT's does.
+  std::vector<int> chain, previous;
+  if (connection_radius_ <= 0.0) {
+    for (int v = target; v >= 0; v = nodes_[v]->parent) addKNearestCandidates(v);
+  }
+  shortestCosts(&previous, true, target);
+  bool valid = true;
+  for (int v = target; v >= 0; v = previous[v]) {
+    chain.push_back(v);
+    if (previous[v] >= 0 && !validateEdge(previous[v], v)) valid = false;
+  }
+  if (valid) return chain;
+  shortestCosts(&previous, false, target);
+  chain.clear();
+  for (int v = target; v >= 0; v = previous[v]) chain.push_back(v);
+  return chain;
+}
+
+void ExplorationRRG::rebuildTree() {
+  const std::vector<double> cost = shortestCosts(&tree_.path_predecessor, false, -1);
+  tree_.nodes.clear();
+  tree_.edges.clear();
+  tree_.root = 0;
+  for (const Node* n : nodes_) {
+    tree_.nodes.push_back({n->position, n->parent, cost[n->index]});
+    for (int j : n->neighbours) {
+      if (n->index < j) tree_.edges.emplace_back(n->index, j);
+    }
+  }
+}
+
+void ExplorationRRG::rank() {
+  rebuildTree();
+  scores_ = ranker_->scoreNodes(tree_);
+  scored_nodes_ = nodes_.size();
+}
+
+void ExplorationRRG::startIteration(const ob::State* start) {
+  ob::State* root = si_->cloneState(start);
+  root_position_ = classifier_ != nullptr ? classifier_->checker().sensorPosition(root)
+                                          : adapter_->position(root);
+  HullDownsampling grid;
+  if (ranker_) grid = ranker_->hullDownsampling().value_or(HullDownsampling());
+  failure_cells_.reset(grid);
+  addNode(root, -1, root_position_);
+  // Carried points first: a fresh failure may then replace one, never the reverse.
+  addCarriedVch();
+  reuseSeeds();
 }
 
 ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -173,6 +125,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     return ob::PlannerStatus::INVALID_START;
   }
   checkValidity();
+  pinned_ = ranker_ && classifier_ != nullptr && adapter_->planar();
   if (nodes_.empty()) {
     const ob::State* start = pis_.nextStart();
     if (start == nullptr) {
@@ -182,11 +135,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
           getName().c_str());
       return ob::PlannerStatus::INVALID_START;
     }
-    ob::State* root = si_->cloneState(start);
-    root_position_ = classifier_ != nullptr ? classifier_->checker().sensorPosition(root)
-                                            : adapter_->position(root);
-    addNode(root, -1, root_position_);
-    reuseSeeds();
+    startIteration(start);
   }
   if (!sampler_) sampler_ = si_->allocStateSampler();
   ob::Goal* goal = pdef_->getGoal().get();
@@ -195,22 +144,23 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
   ob::State* sample = si_->allocState();
   ob::State* scratch = si_->allocState();
   new_nodes_ = 0;
-  bool checked_gain = false, positive_gain = false;
+  bool positive_gain = false;
   int goal_node = -1;
-  unsigned long attempts = 0;
+  unsigned long attempts = 0, since_new_node = 0;
   while (!ptc) {
     ++iterations_;
     ++attempts;
     if (ranker_) {
       if (new_nodes_ >= max_new_nodes_) break;
-      // DSVP stops early once enough nodes exist and one of them has positive gain.
-      if (!checked_gain && new_nodes_ >= min_new_nodes_with_gain_) {
-        checked_gain = true;
-        rebuildTree();
-        scores_ = ranker_->scoreNodes(tree_);
+      // DSVP stops early once enough nodes exist and one of them has positive gain; re-checked
+      // whenever the graph has grown since the last check (one ranking per new node at most).
+      if (new_nodes_ >= min_new_nodes_with_gain_ && scored_nodes_ != nodes_.size()) {
+        rank();
         positive_gain = std::any_of(scores_.begin(), scores_.end(), [](double s) { return s > 0; });
         if (positive_gain) break;
       }
+      // A saturated graph: the window holds no room for another node.
+      if (since_new_node >= saturation_attempts_) break;
       // DSVP's guard against a tree that cannot grow any more.
       if (attempts > 1000 * (nodes_.size() + 1)) break;
     }
@@ -220,18 +170,27 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     } else {
       sampleInWindow(sample);
     }
-    if (extend(sample, scratch) == Extension::kAdded && !ranker_ &&
-        goal->isSatisfied(nodes_.back()->state)) {
+    if (extend(sample, scratch) != Extension::kAdded) {
+      ++since_new_node;
+      continue;
+    }
+    since_new_node = 0;
+    if (!ranker_ && goal->isSatisfied(nodes_.back()->state)) {
       goal_node = nodes_.back()->index;
       break;
     }
   }
   si_->freeState(sample);
   si_->freeState(scratch);
-  rebuildTree();
-  if (ranker_ && !positive_gain) scores_ = ranker_->scoreNodes(tree_);
-  OMPL_INFORM("%s: %zu graph states, %zu expansion failures", getName().c_str(), nodes_.size(),
-              tree_.failures.size());
+  // The final ranking: skipped when the last check already scored this graph, so the planner
+  // overruns the termination condition by at most one ranking (plus this Dijkstra).
+  if (ranker_ && scored_nodes_ != nodes_.size()) {
+    rank();
+  } else {
+    rebuildTree();
+  }
+  OMPL_INFORM("%s: %zu graph states, %zu failure records (%lu failed attempts)", getName().c_str(),
+              nodes_.size(), tree_.failures.size(), failed_attempts_);
 
   // Choose the node the solution path leads to.
   int target = -1;
@@ -264,9 +223,14 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     difference = best;
   }
   if (target < 0) return ob::PlannerStatus::TIMEOUT;
-  // rebuildTree() above left the shortest-path predecessors of the final graph.
+  // Exploration mode: the path along the graph's shortest paths, the ones handed to the ranker.
   std::vector<int> chain;
-  for (int v = target; v >= 0; v = predecessor_[v]) chain.push_back(v);
+  if (ranker_) {
+    for (int v = target; v >= 0; v = tree_.path_predecessor[v]) chain.push_back(v);
+  } else {
+    chain = validatedPath(target);
+    rebuildTree();  // with the edges the validation added
+  }
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append(nodes_[*it]->state);
   pdef_->addSolutionPath(path, !exact, difference, getName());

@@ -14,4 +14,9 @@ std::vector<double> GainRanker::scoreNodes(const ExplorationTree& tree) {
   return last_.score;
 }
 
+std::optional<HullDownsampling> GainRanker::hullDownsampling() const {
+  const hull::HullConfig& c = ranker_->hullConfig();
+  return HullDownsampling{c.downsample_cell, c.label_precedence};
+}
+
 }  // namespace gg::planners

@@ -57,7 +57,42 @@ void ExplorationRanker::setExplorationDirection(const Vec2& direction) {
   direction_ = direction / n;
 }
 
+bool ExplorationRanker::adoptTreePaths(const ExplorationTree& tree, RankingResult* out) {
+  // The tree's own shortest paths, if complete and well formed: every chain must reach the root
+  // within n steps (no cycle), so the scores below always terminate.
+  const std::size_t n = tree.nodes.size();
+  if (tree.path_predecessor.size() != n) return false;
+  const auto root = static_cast<std::size_t>(tree.root);
+  if (tree.path_predecessor[root] != -1 || tree.nodes[root].cost_from_root != 0.0) return false;
+  std::vector<char>& state = chain_state_;  // 0 unvisited, 1 reaches the root or is unreachable
+  state.assign(n, 0);
+  state[root] = 1;
+  for (std::size_t v = 0; v < n; ++v) {
+    std::size_t steps = 0;
+    int u = static_cast<int>(v);
+    while (state[static_cast<std::size_t>(u)] == 0) {
+      const int p = tree.path_predecessor[static_cast<std::size_t>(u)];
+      if (p < 0) {
+        // Only an unreachable node (infinite cost) may lack a predecessor.
+        if (std::isfinite(tree.nodes[static_cast<std::size_t>(u)].cost_from_root)) return false;
+        break;
+      }
+      if (static_cast<std::size_t>(p) >= n || ++steps > n) return false;
+      u = p;
+    }
+    for (int w = static_cast<int>(v); w >= 0 && state[static_cast<std::size_t>(w)] == 0;
+         w = tree.path_predecessor[static_cast<std::size_t>(w)]) {
+      state[static_cast<std::size_t>(w)] = 1;
+    }
+  }
+  predecessor_ = tree.path_predecessor;
+  out->path_length.resize(n);
+  for (std::size_t v = 0; v < n; ++v) out->path_length[v] = tree.nodes[v].cost_from_root;
+  return true;
+}
+
 void ExplorationRanker::shortestPaths(const ExplorationTree& tree, RankingResult* out) {
+  if (adoptTreePaths(tree, out)) return;
   const std::size_t n = tree.nodes.size();
   if (adjacency_.size() < n) adjacency_.resize(n);
   for (std::size_t i = 0; i < n; ++i) adjacency_[i].clear();

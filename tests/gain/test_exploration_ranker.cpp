@@ -142,6 +142,28 @@ TEST(ExplorationRankerTest, GraphEdgesGiveShorterPaths) {
   EXPECT_DOUBLE_EQ(r.score[3], r.exploration_gain[3]);
 }
 
+TEST(ExplorationRankerTest, TheTreesOwnShortestPathsAreScored) {
+  // The planner hands over its shortest paths: n5 reached via n3 (a path Dijkstra would not
+  // take), with the planner's lengths. The ranker scores exactly that path.
+  ExplorationTree t = tinyTree();
+  t.edges.emplace_back(3, 5);
+  t.path_predecessor = {-1, 0, 1, 2, 0, 3, -1};
+  const std::vector<double> cost = {
+      0.0, 1.0, 2.0, 4.0, 4.0, 4.0 + std::sqrt(41.0), std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < cost.size(); ++i) t.nodes[i].cost_from_root = cost[i];
+  ExplorationRanker ranker(gains(), rankingConfig());
+  const RankingResult r = ranker.rank(t);
+  EXPECT_DOUBLE_EQ(r.path_length[5], 4.0 + std::sqrt(41.0));
+  EXPECT_DOUBLE_EQ(r.score[5], r.exploration_gain[3] + r.exploration_gain[5]);
+  ASSERT_EQ(r.best, 5);
+  EXPECT_EQ(r.best_path, (std::vector<int>{0, 1, 2, 3, 5}));
+  // A cycle or a wrong size is not a set of paths: the ranker's own Dijkstra is used.
+  t.path_predecessor = {-1, 0, 3, 2, 0, 3, -1};
+  EXPECT_EQ(ranker.rank(t).best_path, (std::vector<int>{0, 4, 5}));
+  t.path_predecessor = {-1, 0};
+  EXPECT_EQ(ranker.rank(t).best_path, (std::vector<int>{0, 4, 5}));
+}
+
 TEST(ExplorationRankerTest, NoPositiveScoreMeansNoBest) {
   auto zero = std::make_unique<FixedGain>(std::map<std::pair<double, double>, double>{});
   ExplorationRanker ranker(std::move(zero), rankingConfig());

@@ -196,7 +196,11 @@ TEST_F(ExplorationTest, ReuseKeepsExactlyTheInWindowNodes) {
   const ExplorationTree& tree = second->getExplorationTree();
   EXPECT_EQ(tree.nodes.size(), 1 + inside);
   for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
-    EXPECT_TRUE(std::find(seeds.begin(), seeds.end(), tree.nodes[i].position) != seeds.end());
+    // A re-used seed sits where the terrain-following motion ends: the seed, up to rounding.
+    const Vec3& p = tree.nodes[i].position;
+    EXPECT_TRUE(std::any_of(seeds.begin(), seeds.end(), [&p](const Vec3& s) {
+      return (s - p).norm() < 1e-9;
+    })) << p.transpose();
   }
   // clear() forgets the seeds and the graph.
   second->clear();

@@ -32,11 +32,14 @@ inline const char* toString(PointLabel l) {
   return "invalid";
 }
 
-/// One recorded expansion failure.
+/// One recorded expansion failure, or a V_ch point carried over from an earlier iteration.
 struct ExpansionFailure {
   Vec3 position = Vec3::Zero();  ///< Where the extension failed (sensor position, world frame).
   PointLabel label = PointLabel::kOccupied;
-  int parent = -1;        ///< Index of the tree node the extension started from.
+  /// Index of the tree node the extension started from; -1 for a V_ch point carried over from a
+  /// previous planning iteration (the paper's pruning rule), which may also be labelled
+  /// successful (a node of an earlier graph).
+  int parent = -1;
   double fraction = 0.0;  ///< Fraction along the attempted edge at which it failed, in [0, 1].
 };
 
@@ -54,6 +57,11 @@ struct ExplorationTree {
   std::vector<std::pair<int, int>> edges;      ///< Undirected graph edges (i < j).
   std::vector<ExpansionFailure> failures;
   int root = 0;
+  /// Optional: the predecessor of every node on its shortest path from the root (-1 for the root
+  /// and for unreachable nodes), with TreeNode::cost_from_root as the path length. When it has
+  /// one entry per node, consumers (the ranker) use these paths instead of recomputing them, so
+  /// the planner's solution path and the scored path are the same. Empty: not provided.
+  std::vector<int> path_predecessor;
 };
 
 }  // namespace gg

@@ -40,7 +40,10 @@ struct RankingResult {
 /// (`DualStateGraph::getGain`) on top of a volumetric gain (Graph Gain or Unknown Gain).
 ///
 /// For every node v other than the root, with a shortest path P from the root (Dijkstra over
-/// `tree.edges` plus the parent links, edge cost = 3-D length, ties to the first settled):
+/// `tree.edges` plus the parent links, edge cost = 3-D length, ties to the first settled; or,
+/// when the tree carries them, its own `path_predecessor` chains with `cost_from_root` as the
+/// length, so the planner's solution path is the scored path; malformed chains fall back to
+/// Dijkstra):
 /// 1. g = volumetric gain of v (0 when v has no path);
 /// 2. g = 0 when |v - root| < `min_gain_range_m` (the root is the robot);
 /// 3. if g > 0 and an exploration direction e is set: g /= branchSimilarityDivisor(DTW), DTW
@@ -97,6 +100,7 @@ class ExplorationRanker {
 
  private:
   void shortestPaths(const ExplorationTree& tree, RankingResult* out);
+  bool adoptTreePaths(const ExplorationTree& tree, RankingResult* out);
   void densities(const ExplorationTree& tree);
   const ExplorationTree& inMapFrame(const ExplorationTree& tree);
 
@@ -109,6 +113,7 @@ class ExplorationRanker {
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
   std::vector<int> predecessor_;
+  std::vector<char> chain_state_;
   std::vector<int> density_;
   std::vector<int> order_;
   std::vector<int> path_;

@@ -12,7 +12,9 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include "gg/common/exploration_tree.h"
+#include "gg/planners/failure_cell_filter.h"
 #include "gg/planners/state_adapter.h"
+#include "gg/planners/vch_pruning.h"
 #include "gg/planners/viewpoint_ranker.h"
 
 namespace gg::planners {
@@ -20,12 +22,14 @@ namespace gg::planners {
 class ClassifyingMotionValidator;
 
 /// Tags of the PlannerData vertices ExplorationRRG exports: graph nodes have tag 0, expansion
-/// failures 1 + their PointLabel minus 1, i.e. occupied 1, unknown 2, beyond window 3.
+/// failures of this solve() their PointLabel value (occupied 1, unknown 2, beyond window 3), and
+/// V_ch points carried over from an earlier iteration kCarriedTagOffset + their label (4..7).
 enum PlannerDataTag : int {
   kNodeTag = 0,
   kOccupiedFailureTag = 1,
   kUnknownFailureTag = 2,
-  kBeyondWindowFailureTag = 3
+  kBeyondWindowFailureTag = 3,
+  kCarriedTagOffset = 4
 };
 
 /// @anchor gExplorationRRG
@@ -38,10 +42,50 @@ enum PlannerDataTag : int {
 /// occupied failure, entering unobserved space an unknown (frontier) failure, a target outside
 /// the window a beyond-window failure. The failures plus the nodes are what the Graph Gain hull
 /// wraps. With a ViewpointRanker the planner stops at its node budget (DSVP: 200 new nodes, or
-/// 120 once a node with positive gain exists) and returns the path to the best-scored node
-/// (exact when its score is positive). Without one it is an RRG toward the problem's goal.
-/// Failure-aware classification needs MapValidityChecker + ClassifyingMotionValidator (see
-/// installClassifier); with stock OMPL checkers every failed motion counts as occupied.
+/// 120 once a node with positive gain exists), or when the graph is saturated, and returns the
+/// path to the best-scored node (exact when its score is positive). Without one it is an RRG
+/// toward the problem's goal. Failure-aware classification needs MapValidityChecker +
+/// ClassifyingMotionValidator (see installClassifier); with stock OMPL checkers every failed
+/// motion counts as occupied.
+///
+/// @par Modes
+/// - Exploration mode (a ranker is set): DSVP's rules. With graphgain's classifier and a
+///   RealVector(2|3)/SE2 space the graph is planar: nearest neighbours and extensions use x, y
+///   only and the terrain decides each node's height. Connection radius 3 x max_extension (DSVP:
+///   3 m). The graph's path metric is the 3-D distance between node positions, the ranker's
+///   metric; the shortest paths go to the ranker in ExplorationTree::path_predecessor, so the
+///   returned path is the path it scored.
+/// - Goal mode (no ranker): an RRG on the whole space with the state space's own distance() and
+///   interpolate() (SE2 rotations and R^3 heights are reached exactly), goal bias, no minimum
+///   extension or vertex spacing. Connections use PRM*'s k-nearest rule
+///   k = ceil(e (1 + 1/d) ln n) (d = the space's dimension, n = graph size; the rule of OMPL's
+///   PRM* and RRT*'s k-nearest variant), so the neighbourhood shrinks with the graph. They are
+///   made lazily (LazyPRM's idea), because growth must cost what RRT's does: when a solution is
+///   extracted, the nodes of the tree path to the goal node get their k nearest neighbours as
+///   candidate edges, the shortest path over tree and candidate edges is computed, and only its
+///   candidate edges are motion-checked; if one is invalid, the shortest path over validated
+///   edges (the tree's included) is returned. PlannerData exports the validated edges only.
+/// An explicit connection_radius overrides both rules: every new node gets all neighbours within
+/// it (exploration mode: validated at once; goal mode: as lazy candidates).
+///
+/// @par Bounded iterations (exploration mode)
+/// Growth stops at the first of: max_new_nodes new nodes; DSVP's early stop, re-checked after
+/// every new node once min_new_nodes_with_gain new nodes exist (one ranking per new node, never
+/// one per attempt); saturation_attempts consecutive attempts without a new node; DSVP's guard
+/// of 1000 x (nodes + 1) attempts; the termination condition. After the condition fires the
+/// planner makes at most one ranker call (the final ranking, skipped when the last check scored
+/// the final graph) plus one Dijkstra over the graph: that is the overrun bound.
+/// Failure records are merged per cell of the hull's down-sampling grid (the ranker's, see
+/// ViewpointRanker::hullDownsampling), keeping the point the down-sampling would keep, so the
+/// hull is that of all failures while the record count stays bounded by the window's cells.
+///
+/// @par V_ch across iterations (the paper's §III pruning)
+/// setCarriedVch() hands the previous iteration's V_ch (getVch()) to the next solve(), which
+/// prunes it against the new window (pruneCarriedVch(), margin carried_vch_margin) and adds the
+/// kept points as failure records with parent -1 before the graph grows. The loop's order:
+/// `vch = getVch(); seeds = node positions; clear(); setSeedNodes(seeds); setCarriedVch(vch);`
+/// set the new start; `solve()` (carryOver() does the first four steps). clear() drops the graph,
+/// the failures, the seeds and the carried V_ch.
 /// @par External documentation
 /// H. Zhu et al., DSVP: Dual-Stage Viewpoint Planner for Rapid Exploration by Dynamic
 /// Expansion, IROS 2021; the Graph Gain paper (../shared/paper).
@@ -52,6 +96,7 @@ class ExplorationRRG : public ompl::base::Planner {
 
   using ompl::base::Planner::solve;
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  /// Drops the graph, the failure records, the seeds and the carried V_ch.
   void clear() override;
   void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
@@ -65,6 +110,17 @@ class ExplorationRRG : public ompl::base::Planner {
   /// valid motion within the connection radius are kept; the rest are dropped.
   void setSeedNodes(std::vector<Vec3> positions) { seeds_ = std::move(positions); }
 
+  /// The previous iteration's V_ch (getVch()), used by the next solve() in exploration mode:
+  /// pruned against the new window, then added to the failure records (parent -1).
+  void setCarriedVch(std::vector<VchPoint> points) { carried_ = std::move(points); }
+  /// V_ch of the last solve(): every node (successful) and every failure record (carried ones
+  /// included), i.e. the hull input of the last ranking.
+  std::vector<VchPoint> getVch() const;
+  /// Prepares the next iteration: seeds = the graph's node positions, carried V_ch = getVch(),
+  /// then drops the graph and the records (as clear(), but keeping those two). Set the new
+  /// start in the problem definition before the next solve().
+  void carryOver();
+
   /// Seeds the planner's own random generator (sampling in the window); with a fixed seed the
   /// exploration mode is deterministic (same graph, same failures).
   void setSeed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
@@ -73,6 +129,8 @@ class ExplorationRRG : public ompl::base::Planner {
   const ExplorationTree& getExplorationTree() const { return tree_; }
   /// Scores of the last ranking, one per node (empty without a ranker).
   const std::vector<double>& getNodeScores() const { return scores_; }
+  /// Extension attempts of the last solve() that failed (before merging records per cell).
+  unsigned long getFailedAttempts() const { return failed_attempts_; }
 
   /// @name Parameters (declared with declareParam; names are the YAML keys)
   /// Setters throw ompl::Exception on a non-finite or out-of-range value.
@@ -85,6 +143,7 @@ class ExplorationRRG : public ompl::base::Planner {
   double getMinExtension() const { return min_extension_; }
   void setMaxExtension(double v);
   double getMaxExtension() const { return max_extension_; }
+  /// 0 (default): the mode's rule (see Modes); > 0: connect to every neighbour within it.
   void setConnectionRadius(double v);
   double getConnectionRadius() const { return connection_radius_; }
   void setMinVertexSpacing(double v);
@@ -97,6 +156,18 @@ class ExplorationRRG : public ompl::base::Planner {
   double getGoalBias() const { return goal_bias_; }
   void setSampleRadius(double v);
   double getSampleRadius() const { return sample_radius_; }
+  /// Exploration mode stops growing after this many consecutive attempts without a new node
+  /// (default 10000; see the README for the measurements behind it).
+  void setSaturationAttempts(unsigned v);
+  unsigned getSaturationAttempts() const { return saturation_attempts_; }
+  /// Exploration mode keeps one failure record per hull down-sampling cell (default true); goal
+  /// mode keeps every record (its space need not be metric).
+  void setMergeFailures(bool v) { merge_failures_ = v; }
+  bool getMergeFailures() const { return merge_failures_; }
+  /// How far beyond the new window carried V_ch points are kept, as beyond-window (default
+  /// 2 m: the official Graph Gain code keeps a 15-17 m ring around its 15 m window).
+  void setCarriedVchMargin(double v);
+  double getCarriedVchMargin() const { return carried_vch_margin_; }
   /// @}
 
  protected:
@@ -106,32 +177,55 @@ class ExplorationRRG : public ompl::base::Planner {
     int index = 0;
     int parent = -1;
     Vec3 position = Vec3::Zero();
-    std::vector<int> neighbours;
+    std::vector<int> neighbours;  // validated edges (the tree parent included)
+    std::vector<int> candidates;  // goal mode: connections not validated yet (lazy)
+    // Full-length extensions from this node that failed, one bit per kDirectionBins heading
+    // (exploration mode on the terrain; empty until the first failure).
+    std::vector<std::uint64_t> failed_directions;
   };
+  static constexpr int kDirectionBins = 180;
+
   enum class Extension { kAdded, kFailed, kSkipped };
 
   void freeMemory();
+  void clearGraph();
   int addNode(ompl::base::State* state, int parent, const Vec3& position);
+  Node* nearest(const Node& query) const;
   void connectNeighbours(int node);
+  void addKNearestCandidates(int node);
   Extension extend(ompl::base::State* sample, ompl::base::State* scratch);
   void recordFailure(const Vec3& position, PointLabel label, int parent, double fraction,
                      const ompl::base::State* like);
+  void startIteration(const ompl::base::State* start);
   void reuseSeeds();
+  void addCarriedVch();
   bool insideWindow(const Vec3& p) const;
   void sampleInWindow(ompl::base::State* out);
-  std::vector<double> shortestCosts(std::vector<int>* previous) const;
+  double nodeDistance(const Node* a, const Node* b) const;
+  double edgeLength(const Node* a, const Node* b) const;
+  std::vector<double> shortestCosts(std::vector<int>* previous, bool with_candidates,
+                                    int stop_at) const;
+  std::vector<int> validatedPath(int target);
+  bool validateEdge(int a, int b);
   void rebuildTree();
-  double positionDistance(const Node* a, const Node* b) const;
+  void rank();
   void validateParameters() const;
 
   ompl::base::StateSamplerPtr sampler_;
   std::shared_ptr<ompl::NearestNeighbors<Node*>> nn_;
   std::vector<Node*> nodes_;
-  std::vector<ompl::base::State*> failure_states_;
+  std::vector<Vec2> xy_;  // x, y of every node, packed for the planar graph's nearest node
+  // OMPL states of the failure records, made on demand by getPlannerData (a record costs no
+  // state allocation during growth), and the heading each record's state gets.
+  mutable std::vector<ompl::base::State*> failure_states_;
+  std::vector<double> failure_yaw_;
+  std::vector<Node*> neighbour_scratch_;
+  FailureCellFilter failure_cells_;
   ExplorationTree tree_;
-  std::vector<int> predecessor_;  // shortest-path predecessor of each node (rebuildTree)
   std::vector<double> scores_;
+  std::size_t scored_nodes_ = 0;  // graph size of the last ranking (0: not ranked)
   std::vector<Vec3> seeds_;
+  std::vector<VchPoint> carried_;
   ViewpointRankerPtr ranker_;
   std::optional<StateAdapter> adapter_;
   const ClassifyingMotionValidator* classifier_ = nullptr;
@@ -142,21 +236,25 @@ class ExplorationRRG : public ompl::base::Planner {
   double window_half_y_ = 15.0;
   double min_extension_ = 0.0;        // 0: SelfConfig (DSVP 0.8 with a map classifier)
   double max_extension_ = 0.0;        // 0: SelfConfig (DSVP 1.0 with a map classifier)
-  double connection_radius_ = 0.0;    // 0: 3 x max_extension (DSVP 3 m)
+  double connection_radius_ = 0.0;    // 0: the mode's rule
   double min_vertex_spacing_ = -1.0;  // < 0: 0.8 x min_extension... resolved in setup()
   unsigned max_new_nodes_ = 200;
   unsigned min_new_nodes_with_gain_ = 120;
   double goal_bias_ = 0.05;
   double sample_radius_ = 0.0;  // 0: half the window diagonal
+  unsigned saturation_attempts_ = 10000;
+  bool merge_failures_ = true;
+  double carried_vch_margin_ = 2.0;
 
   // Resolved values used by solve().
-  double min_ext_ = 0.0, max_ext_ = 0.0, radius_ = 0.0, spacing_ = 0.0, disc_ = 0.0;
+  double min_ext_ = 0.0, max_ext_ = 0.0, spacing_ = 0.0, disc_ = 0.0;
+  bool pinned_ = false;  // exploration mode with the classifier: planar graph on the terrain
 
   std::atomic<unsigned long> iterations_{0};
-  std::atomic<unsigned long> failure_count_{0};
+  std::atomic<unsigned long> failure_count_{0};  // records of this solve (carried excluded)
   std::atomic<unsigned long> node_count_{0};
+  unsigned long failed_attempts_ = 0;
   unsigned long new_nodes_ = 0;
-  unsigned long failures_by_label_[4] = {0, 0, 0, 0};
 };
 
 /// Allocator for Benchmark::addPlannerAllocator and SimpleSetup::setPlannerAllocator.

@@ -17,6 +17,8 @@ class GainRanker : public ViewpointRanker {
   explicit GainRanker(std::shared_ptr<gain::ExplorationRanker> ranker);
 
   std::vector<double> scoreNodes(const ExplorationTree& tree) override;
+  /// The hull configuration's down-sampling cell and label precedence.
+  std::optional<HullDownsampling> hullDownsampling() const override;
 
   const gain::RankingResult& lastResult() const { return last_; }
   gain::ExplorationRanker& ranker() { return *ranker_; }
