@@ -50,7 +50,10 @@ PlanSession::PlanSession(const world::GroundTruth& truth, const PlanSessionOptio
   ranker_ = std::make_shared<planners::GainRanker>(
       std::make_shared<gain::ExplorationRanker>(*map_, options.planner.gain, options.planner.hull));
   planner_ = std::make_shared<planners::ExplorationRRG>(si_);
-  if (!planner_->params().setParams(options.planner.planner_params, /*ignoreUnknown=*/false)) {
+  // One window for the planner and the gain, also for options built in code.
+  const auto params =
+      config::plannerParamsWithWindow(options.planner.planner_params, options.planner.gain);
+  if (!planner_->params().setParams(params, /*ignoreUnknown=*/false)) {
     throw ConfigError("planner: unknown or malformed parameter");
   }
   planner_->setRanker(ranker_);
