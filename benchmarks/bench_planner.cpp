@@ -153,11 +153,10 @@ void BM_GoalQueries(benchmark::State& state) {
   const test::GoalProblem problems[] = {test::circles2d(queries, 1), test::maze2d(queries, 2),
                                         test::balls3d(queries, 3), test::circlesSE2(queries, 14)};
   const test::GoalProblem& p = problems[state.range(0)];
-  auto ss = test::goalSetup(
-      p, state.range(1) == 0 ? ob::PlannerAllocator(planners::allocExplorationRRG)
-                             : [](const ob::SpaceInformationPtr& si) {
-                                 return ob::PlannerPtr(std::make_shared<ompl::geometric::RRT>(si));
-                               });
+  const ob::PlannerAllocator rrt = [](const ob::SpaceInformationPtr& si) {
+    return ob::PlannerPtr(std::make_shared<ompl::geometric::RRT>(si));
+  };
+  auto ss = test::goalSetup(p, state.range(1) == 0 ? planners::allocExplorationRRG : rrt);
   double seconds = 0.0;
   int exact = 0, runs = 0;
   for (auto _ : state) {

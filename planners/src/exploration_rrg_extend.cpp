@@ -142,11 +142,13 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
     if (nodeDistance(nearest(probe), &probe) < spacing_) return Extension::kSkipped;
   }
   // A saturated window sends most attempts from the same boundary nodes in the same directions
-  // into the same walls: a full-length extension from a node within one degree of a heading that
-  // already failed from it is taken as failed without a new motion check (the map does not
-  // change during solve(); at 1 m, one degree is 1.7 cm, a ninth of the classifier's motion
-  // step). Its failure is already recorded. Only on the planar terrain graph of R^2/R^3
-  // spaces: an SE2 body check also depends on the heading.
+  // into the same walls: a full-length extension from a node in a heading sector (2 degrees,
+  // kDirectionBins per turn) in which an extension from it already failed is taken as failed
+  // without a new motion check. The map does not change during solve(), and at DSVP's 1 m
+  // extension a sector is 3.5 cm wide at its end, under a quarter of the classifier's motion
+  // step (0.15 m); on the benchmarks' iterations the graph equals the one without this shortcut
+  // (4-degree sectors already changed it). Its failure is already recorded. Only on the planar
+  // terrain graph of R^2/R^3 spaces: an SE2 body check also depends on the heading.
   int direction = -1;
   if (pinned_ && adapter_->kind() != StateAdapter::Kind::kSE2 && d >= max_ext_) {
     const Vec3 step = target - near->position;

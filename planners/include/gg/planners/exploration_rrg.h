@@ -78,6 +78,9 @@ enum PlannerDataTag : int {
 /// Failure records are merged per cell of the hull's down-sampling grid (the ranker's, see
 /// ViewpointRanker::hullDownsampling), keeping the point the down-sampling would keep, so the
 /// hull is that of all failures while the record count stays bounded by the window's cells.
+/// On the planar terrain graph (R^2/R^3 with the classifier), a full-length extension in a
+/// 2-degree heading sector in which one from the same node already failed is counted as failed
+/// without a new motion check: a saturated window costs little more than its sampling.
 ///
 /// @par V_ch across iterations (the paper's §III pruning)
 /// setCarriedVch() hands the previous iteration's V_ch (getVch()) to the next solve(), which
@@ -179,8 +182,8 @@ class ExplorationRRG : public ompl::base::Planner {
     Vec3 position = Vec3::Zero();
     std::vector<int> neighbours;  // validated edges (the tree parent included)
     std::vector<int> candidates;  // goal mode: connections not validated yet (lazy)
-    // Full-length extensions from this node that failed, one bit per kDirectionBins heading
-    // (exploration mode on the terrain; empty until the first failure).
+    // Heading sectors (kDirectionBins per turn) in which a full-length extension from this node
+    // failed (exploration mode on the terrain; empty until the first failure).
     std::vector<std::uint64_t> failed_directions;
   };
   static constexpr int kDirectionBins = 180;
