@@ -20,11 +20,12 @@ FailureCellFilter::Decision FailureCellFilter::offer(const Vec2& p, PointLabel l
   if (!(cell_ > 0.0) || !std::isfinite(p.x()) || !std::isfinite(p.y())) {
     return {Action::kAppend, next_index};
   }
+  const double cx = std::floor(p.x() / cell_), cy = std::floor(p.y() / cell_);
+  if (!(std::abs(cx) < 1e15 && std::abs(cy) < 1e15)) return {Action::kAppend, next_index};
   const auto l = static_cast<std::size_t>(label);
   const int rank = l < rank_.size() ? rank_[l] : -1;
-  const std::pair<std::int64_t, std::int64_t> key(
-      static_cast<std::int64_t>(std::floor(p.x() / cell_)),
-      static_cast<std::int64_t>(std::floor(p.y() / cell_)));
+  const std::pair<std::int64_t, std::int64_t> key(static_cast<std::int64_t>(cx),
+                                                  static_cast<std::int64_t>(cy));
   const auto [it, inserted] = cells_.try_emplace(key, Kept{next_index, rank, p});
   if (inserted) return {Action::kAppend, next_index};
   Kept& kept = it->second;

@@ -30,7 +30,9 @@ struct HullDownsampling {
 ///
 /// Cells are world-frame cells with 64-bit keys; the ranker hands the hull map-frame points
 /// (OccupancyMap::frameOrigin, a whole number of metres), so they are the hull's cells too.
-/// Non-finite points are never merged: the hull skips them anyway. Not thread-safe.
+/// Non-finite points are never merged (the hull skips them anyway), nor are points whose cell
+/// index would not fit the key (a cell far below the hull's millimetre minimum). Not
+/// thread-safe.
 class FailureCellFilter {
  public:
   /// What to do with an offered point.
