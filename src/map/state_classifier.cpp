@@ -167,6 +167,24 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
   return {StateClass::kFree, hi, StateReason::kNone, 0.0};
 }
 
+bool StateClassifier::bodyNearOccupied(double x, double y, double ground_z) const {
+  if (!broad_phase_) return true;
+  const octomap::OcTree& tree = *map_.octree();
+  // Every voxel that can overlap the body: columns meeting the footprint disc (the box's
+  // circumscribed disc at any yaw) times the keys of the body's height range, faces included.
+  const double z0 = ground_z + robot_.ground_clearance;
+  const octomap::key_type kz0 = tree.coordToKey(z0);
+  const octomap::key_type kz1 = tree.coordToKey(z0 + robot_.body_height);
+  bool near = false;
+  detail::forEachFootprintColumn(
+      tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
+        for (octomap::key_type kz = kz0; !near && kz <= kz1; ++kz) {
+          near = map_.cellState(octomap::OcTreeKey(kx, ky, kz)) == CellState::kOccupied;
+        }
+      });
+  return near;
+}
+
 bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
   const octomap::OcTree& tree = *map_.octree();
   const octomap::key_type kz0 = tree.coordToKey(sensor_z - robot_.observed_half_height);
@@ -212,7 +230,10 @@ StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z,
     return out;
   }
   const double body_z = terrain.ground_z + robot_.ground_clearance + 0.5 * robot_.body_height;
-  if (collision_.collides(Vec3(lx, ly, body_z), yaw)) {
+  // FCL decides every collision; the voxel broad phase only skips the call when no occupied
+  // voxel meets the body's bounding cylinder (most states in open space).
+  if (bodyNearOccupied(lx, ly, terrain.ground_z) &&
+      collision_.collides(Vec3(lx, ly, body_z), yaw)) {
     out.state = StateClass::kOccupied;
     out.reason = StateReason::kBodyCollision;
     out.body_center = Vec3(x, y, body_z + o.z());

@@ -118,6 +118,31 @@ TEST(FrameTest, ShiftedFrameKeepsWorldCoordinatesAtTheInterface) {
   EXPECT_NEAR(frameQuantum(0.05), 1.0, 1e-12);
 }
 
+// The voxel broad phase only skips FCL where no occupied voxel is near: classifications with
+// and without it are identical, for the cylinder and the box at any yaw.
+TEST_F(ClassifierTest, BroadPhaseNeverChangesAClassification) {
+  // A table top above the terrain search's reach, which only the body (0.6 m tall here) meets.
+  test::fillBox(map_, Vec3(0.9, 0.9, 0.6), Vec3(1.5, 2.1, 0.9), CellState::kOccupied);
+  for (const RobotConfig::Shape shape : {RobotConfig::Shape::kCylinder, RobotConfig::Shape::kBox}) {
+    RobotConfig robot;
+    robot.shape = shape;
+    robot.body_height = 0.6;
+    StateClassifier fast(map_, robot), exact(map_, robot);
+    exact.setBroadPhase(false);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-3.5, 7.0), yaw(-M_PI, M_PI);
+    int collisions = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const double x = u(rng), y = u(rng), a = yaw(rng);
+      const StateResult f = fast.classifyAt(x, y, 0.0, a), e = exact.classifyAt(x, y, 0.0, a);
+      ASSERT_EQ(f.state, e.state) << x << ", " << y;
+      ASSERT_EQ(f.reason, e.reason) << x << ", " << y;
+      collisions += e.reason == StateReason::kBodyCollision;
+    }
+    EXPECT_GT(collisions, 20);  // the body collisions are among the samples
+  }
+}
+
 TEST_F(ClassifierTest, WindowGivesOutsideWindow) {
   classifier_->setWindow(Window{Vec2(0.0, 0.0), Vec2(2.0, 2.0)});
   EXPECT_EQ(at(1.9, 0.0), StateClass::kFree);

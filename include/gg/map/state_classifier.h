@@ -103,6 +103,10 @@ class StateClassifier {
   /// @throws ConfigError when step is not positive.
   void setMotionStep(double step);
 
+  /// Turns the voxel broad phase before FCL's body collision on (default) or off. Results are
+  /// identical either way, since FCL decides every collision; benchmarks compare the two.
+  void setBroadPhase(bool on) { broad_phase_ = on; }
+
   /// Classifies the robot standing at (x, y), with ground searched near `ref_ground_z`.
   StateResult classifyAt(double x, double y, double ref_ground_z, double yaw = 0.0) const;
   /// Classifies a state given by its sensor position (reference ground = z - sensor_height).
@@ -120,6 +124,7 @@ class StateClassifier {
   };
   Terrain terrainAt(double x, double y, double ref_ground_z) const;
   bool slabObserved(double x, double y, double sensor_z) const;
+  bool bodyNearOccupied(double x, double y, double ground_z) const;
 
   const OccupancyMap& map_;
   RobotConfig robot_;
@@ -127,6 +132,8 @@ class StateClassifier {
   std::optional<Window> window_;
   double motion_step_;
   double tolerance_;
+  bool broad_phase_ = true;
+
 };
 
 }  // namespace gg::map
