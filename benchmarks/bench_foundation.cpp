@@ -14,10 +14,11 @@ namespace {
 
 using namespace gg;
 
-// range(0): the classifier's voxel broad phase before FCL off (0) or on (1), side by side.
+// range(0): the classifier's exact fast paths (voxel broad phase before FCL, per-motion memo)
+// off (0) or on (1), side by side.
 void BM_ClassifyState(benchmark::State& state) {
   const bench::MapSnapshot& s = bench::MapSnapshot::get();
-  s.classifier->setBroadPhase(state.range(0) != 0);
+  s.classifier->setFastPaths(state.range(0) != 0);
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-10.0, 10.0);
   std::vector<Vec2> xy(1024);
@@ -27,14 +28,14 @@ void BM_ClassifyState(benchmark::State& state) {
     const Vec2& p = xy[i++ & 1023];
     benchmark::DoNotOptimize(s.classifier->classifyAt(p.x(), p.y(), s.floor.start_ground_z));
   }
-  s.classifier->setBroadPhase(true);
+  s.classifier->setFastPaths(true);
 }
 BENCHMARK(BM_ClassifyState)->Arg(0)->Arg(1);
 
 void BM_ClassifyMotion1m(benchmark::State& state) {
-  bench::MapSnapshot::get().classifier->setBroadPhase(state.range(0) != 0);
+  bench::MapSnapshot::get().classifier->setFastPaths(state.range(0) != 0);
   bench::classifyMotionLoop(state);
-  bench::MapSnapshot::get().classifier->setBroadPhase(true);
+  bench::MapSnapshot::get().classifier->setFastPaths(true);
 }
 BENCHMARK(BM_ClassifyMotion1m)->Arg(0)->Arg(1);
 

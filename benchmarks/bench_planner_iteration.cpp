@@ -128,12 +128,13 @@ void runIteration(benchmark::State& state, const map::OccupancyMap& map,
 
 void BM_DemoFirstIteration(benchmark::State& state) {
   const Scenario& s = demo();
-  s.classifier->setBroadPhase(state.range(1) != 0);
+  s.classifier->setFastPaths(state.range(1) != 0);
   runIteration(state, *s.map, s.classifier, s.bounds, s.sensor, 15.0);
-  s.classifier->setBroadPhase(true);
+  s.classifier->setFastPaths(true);
 }
-// range(0): saturation_attempts values; range(1): the classifier's voxel broad phase before FCL
-// (on; off once at the default K, side by side). Five repetitions each (medians reported).
+// range(0): saturation_attempts values; range(1): the classifier's exact fast paths (voxel broad
+// phase before FCL, per-motion voxel memo): on; off once at the default K, side by side. Five
+// repetitions each (medians reported).
 void saturationSweep(benchmark::internal::Benchmark* b) {
   for (const int k : {500, 2000, 4000, 10000, 100000}) b->Args({k, 1});
   b->Args({10000, 0});
@@ -144,12 +145,12 @@ BENCHMARK(BM_DemoFirstIteration)->Apply(saturationSweep);
 void BM_SnapshotIteration(benchmark::State& state) {
   const bench::MapSnapshot& s = bench::MapSnapshot::get();
   const Aabb bounds{s.sensor - Vec3(15.0, 15.0, 5.0), s.sensor + Vec3(15.0, 15.0, 5.0)};
-  s.classifier->setBroadPhase(state.range(1) != 0);
+  s.classifier->setFastPaths(state.range(1) != 0);
   runIteration(
       state, *s.map,
       std::shared_ptr<const map::StateClassifier>(std::shared_ptr<void>(), s.classifier.get()),
       bounds, s.sensor, 6.0);
-  s.classifier->setBroadPhase(true);
+  s.classifier->setFastPaths(true);
 }
 BENCHMARK(BM_SnapshotIteration)->Apply(saturationSweep);
 

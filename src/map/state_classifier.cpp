@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cell_memo.h"
 #include "footprint_cells.h"
 
 #include "gg/common/config_checks.h"
@@ -118,6 +119,18 @@ void StateClassifier::setMotionStep(double step) {
   motion_step_ = step;
 }
 
+namespace {
+
+// The memo of the motion check running on this thread, or null outside classifyMotion.
+thread_local detail::CellMemo* active_memo = nullptr;
+
+}  // namespace
+
+CellState StateClassifier::cell(const octomap::OcTreeKey& key) const {
+  if (active_memo == nullptr) return map_.cellState(key);
+  return active_memo->get(key, [&] { return map_.cellState(key); });
+}
+
 StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double ref) const {
   const octomap::OcTree& tree = *map_.octree();
   const double half = 0.5 * map_.resolution();
@@ -134,7 +147,7 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
         bool saw_unknown = false;
         for (int kz = kz_top; kz >= static_cast<int>(kz_bottom); --kz) {
           const auto key = octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(kz));
-          const CellState s = map_.cellState(key);
+          const CellState s = cell(key);
           if (s == CellState::kOccupied) {
             // The ground is the top face of the highest occupied voxel: the quantised ground of
             // ground_level.h, which insertRobotFootprint and the sensor placement also use.
@@ -168,7 +181,7 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
 }
 
 bool StateClassifier::bodyNearOccupied(double x, double y, double ground_z) const {
-  if (!broad_phase_) return true;
+  if (!fast_paths_) return true;
   const octomap::OcTree& tree = *map_.octree();
   // Every voxel that can overlap the body: columns meeting the footprint disc (the box's
   // circumscribed disc at any yaw) times the keys of the body's height range, faces included.
@@ -179,7 +192,7 @@ bool StateClassifier::bodyNearOccupied(double x, double y, double ground_z) cons
   detail::forEachFootprintColumn(
       tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
         for (octomap::key_type kz = kz0; !near && kz <= kz1; ++kz) {
-          near = map_.cellState(octomap::OcTreeKey(kx, ky, kz)) == CellState::kOccupied;
+          near = cell(octomap::OcTreeKey(kx, ky, kz)) == CellState::kOccupied;
         }
       });
   return near;
@@ -193,7 +206,7 @@ bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
   detail::forEachFootprintColumn(
       tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
         for (octomap::key_type kz = kz0; observed && kz <= kz1; ++kz) {
-          observed = map_.cellState(octomap::OcTreeKey(kx, ky, kz)) != CellState::kUnknown;
+          observed = cell(octomap::OcTreeKey(kx, ky, kz)) != CellState::kUnknown;
         }
       });
   return observed;
@@ -258,6 +271,14 @@ StateResult StateClassifier::classify(const Vec3& p, double yaw) const {
 }
 
 MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, double yaw) const {
+  // The map does not change during the call (see the class comment), so the samples share one
+  // memo of voxel states; it lives on this thread and is reset for every motion.
+  thread_local detail::CellMemo memo;
+  memo.reset();
+  struct Activate {
+    explicit Activate(detail::CellMemo* m) { active_memo = m; }
+    ~Activate() { active_memo = nullptr; }
+  } activate(fast_paths_ ? &memo : nullptr);
   MotionResult out;
   const double length = (to - from).head<2>().norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / motion_step_)));

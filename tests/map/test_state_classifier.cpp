@@ -118,9 +118,10 @@ TEST(FrameTest, ShiftedFrameKeepsWorldCoordinatesAtTheInterface) {
   EXPECT_NEAR(frameQuantum(0.05), 1.0, 1e-12);
 }
 
-// The voxel broad phase only skips FCL where no occupied voxel is near: classifications with
-// and without it are identical, for the cylinder and the box at any yaw.
-TEST_F(ClassifierTest, BroadPhaseNeverChangesAClassification) {
+// The fast paths are exact: the voxel broad phase only skips FCL where no occupied voxel is
+// near, and the per-motion memo only remembers what the octree said. States and motions
+// classify identically with and without them, for the cylinder and the box at any yaw.
+TEST_F(ClassifierTest, FastPathsNeverChangeAClassification) {
   // A table top above the terrain search's reach, which only the body (0.6 m tall here) meets.
   test::fillBox(map_, Vec3(0.9, 0.9, 0.6), Vec3(1.5, 2.1, 0.9), CellState::kOccupied);
   for (const RobotConfig::Shape shape : {RobotConfig::Shape::kCylinder, RobotConfig::Shape::kBox}) {
@@ -128,7 +129,7 @@ TEST_F(ClassifierTest, BroadPhaseNeverChangesAClassification) {
     robot.shape = shape;
     robot.body_height = 0.6;
     StateClassifier fast(map_, robot), exact(map_, robot);
-    exact.setBroadPhase(false);
+    exact.setFastPaths(false);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-3.5, 7.0), yaw(-M_PI, M_PI);
     int collisions = 0;
@@ -140,6 +141,15 @@ TEST_F(ClassifierTest, BroadPhaseNeverChangesAClassification) {
       collisions += e.reason == StateReason::kBodyCollision;
     }
     EXPECT_GT(collisions, 20);  // the body collisions are among the samples
+    for (int i = 0; i < 1000; ++i) {
+      const Vec3 a(u(rng), u(rng), 0.75), b(u(rng), u(rng), 0.75);
+      const double h = yaw(rng);
+      const MotionResult f = fast.classifyMotion(a, b, h), e = exact.classifyMotion(a, b, h);
+      ASSERT_EQ(f.state, e.state) << a.transpose() << " -> " << b.transpose();
+      ASSERT_EQ(f.fraction, e.fraction);
+      ASSERT_EQ(f.last_valid, e.last_valid);
+      ASSERT_EQ(f.failure_point, e.failure_point);
+    }
   }
 }
 

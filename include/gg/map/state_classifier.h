@@ -103,9 +103,11 @@ class StateClassifier {
   /// @throws ConfigError when step is not positive.
   void setMotionStep(double step);
 
-  /// Turns the voxel broad phase before FCL's body collision on (default) or off. Results are
-  /// identical either way, since FCL decides every collision; benchmarks compare the two.
-  void setBroadPhase(bool on) { broad_phase_ = on; }
+  /// Turns the exact accelerations on (default) or off: the voxel broad phase before FCL's body
+  /// collision (FCL still decides every collision) and, in classifyMotion, a per-motion memo of
+  /// voxel states (the map is fixed during the call). Results are identical either way (tested);
+  /// benchmarks compare the two.
+  void setFastPaths(bool on) { fast_paths_ = on; }
 
   /// Classifies the robot standing at (x, y), with ground searched near `ref_ground_z`.
   StateResult classifyAt(double x, double y, double ref_ground_z, double yaw = 0.0) const;
@@ -125,6 +127,7 @@ class StateClassifier {
   Terrain terrainAt(double x, double y, double ref_ground_z) const;
   bool slabObserved(double x, double y, double sensor_z) const;
   bool bodyNearOccupied(double x, double y, double ground_z) const;
+  CellState cell(const octomap::OcTreeKey& key) const;
 
   const OccupancyMap& map_;
   RobotConfig robot_;
@@ -132,8 +135,7 @@ class StateClassifier {
   std::optional<Window> window_;
   double motion_step_;
   double tolerance_;
-  bool broad_phase_ = true;
-
+  bool fast_paths_ = true;
 };
 
 }  // namespace gg::map
