@@ -53,8 +53,8 @@ struct TreeNode {
 /// What the planner hands to the viewpoint ranker: the tree/graph plus the failure records.
 /// This is OMPL-free so that the hull and gain modules can consume it.
 struct ExplorationTree {
-  std::vector<TreeNode> nodes;                 ///< nodes[root] is the robot's position.
-  std::vector<std::pair<int, int>> edges;      ///< Undirected graph edges (i < j).
+  std::vector<TreeNode> nodes;             ///< nodes[root] is the robot's position.
+  std::vector<std::pair<int, int>> edges;  ///< Undirected graph edges (i < j).
   std::vector<ExpansionFailure> failures;
   int root = 0;
   /// Optional: the predecessor of every node on its shortest path from the root (-1 for the root
