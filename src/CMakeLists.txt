@@ -58,3 +58,10 @@ endif()
 
 # The hull and gain modules (OMPL-free) have their own list file.
 include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake OPTIONAL)
+
+# explore: the exploration loop's OMPL-free parts (coverage metrics).
+gg_add_library(explore
+  SOURCES explore/coverage_meter.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::map gg::world
+  PRIVATE_DEPS gg_octomap)

@@ -19,6 +19,8 @@ endfunction()
 gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classifier.cpp DEPS gg::map)
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
             DEPS gg::world gg::config gg_octomap)
+gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp
+            DEPS gg::explore gg::config)
 gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp io/test_canvas.cpp DEPS gg::io)
 gg_add_test(test_gg_sensor SOURCES sensor/test_lidar.cpp DEPS gg::sensor gg::config gg_octomap)
 

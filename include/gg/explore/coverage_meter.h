@@ -1,0 +1,68 @@
+#ifndef GG_EXPLORE_COVERAGE_METER_H_
+#define GG_EXPLORE_COVERAGE_METER_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "gg/common/types.h"
+#include "gg/map/occupancy_map.h"
+#include "gg/map/robot_config.h"
+#include "gg/world/ground_truth.h"
+#include "gg/world/reachability.h"
+
+namespace gg::explore {
+
+/// Coverage of the robot's map against the ground truth's reachable floor, by area.
+struct Coverage {
+  double reachable_m2 = 0.0;  ///< The ground truth's reachable floor.
+  /// Reachable floor whose map voxel at sensor height above the column's ground is known (free
+  /// or occupied): the slab the planner treats as its frontier (the headline figure).
+  double observed_m2 = 0.0;
+  /// Reachable floor whose floor voxel is known or that the robot's footprint drove over (a
+  /// VLP-16 at 0.75 m never sees the floor within 2.8 m of itself).
+  double floor_m2 = 0.0;
+  double explored_volume_m3 = 0.0;  ///< Known voxels inside the world bounds (CMU's figure).
+
+  double observedFraction() const { return reachable_m2 > 0.0 ? observed_m2 / reachable_m2 : 0.0; }
+  double floorFraction() const { return reachable_m2 > 0.0 ? floor_m2 / reachable_m2 : 0.0; }
+};
+
+/// Measures Coverage for a ground truth and its floor analysis.
+///
+/// Every reachable ground-truth column is weighted by its area; its probes are the map voxels
+/// that hold (x, y, groundLevel(ground) + sensor_height) and (x, y, groundLevel(ground) - res/2),
+/// with the map's quantised ground of ground_level.h. Columns that share a map voxel are grouped
+/// at construction, so measure() makes one octree query per distinct voxel and allocates
+/// nothing. The map's frame and resolution are fixed by the map given to the constructor.
+class CoverageMeter {
+ public:
+  /// @param[in] map the robot's map (its frame and resolution); measure() takes the map again.
+  CoverageMeter(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
+                const map::RobotConfig& robot, const map::OccupancyMap& map);
+
+  /// Records that the robot's footprint stood at this sensor position (floor coverage).
+  void markDrivenOver(const Vec3& sensor_position);
+  /// Coverage of `map`, which must have the frame and resolution given at construction.
+  Coverage measure(const map::OccupancyMap& map) const;
+
+ private:
+  struct Probe {
+    Vec3 point;      // world coordinates of a map voxel centre
+    double area_m2;  // reachable area whose probe this is
+  };
+  std::vector<Probe> sensor_probes_;
+  std::vector<Vec3> floor_probes_;                 // world coordinates of floor voxel centres
+  std::vector<std::uint32_t> floor_probe_;         // per reachable column: its floor probe
+  std::vector<std::uint8_t> driven_;               // per reachable column: driven over
+  std::vector<std::int32_t> column_of_;            // per ground-truth column: reachable index or -1
+  mutable std::vector<std::uint8_t> floor_known_;  // scratch of measure(), per floor probe
+  const world::DenseGrid* grid_ = nullptr;
+  double column_area_m2_ = 0.0;
+  double footprint_radius_ = 0.0;
+  Aabb bounds_;
+};
+
+}  // namespace gg::explore
+
+#endif  // GG_EXPLORE_COVERAGE_METER_H_

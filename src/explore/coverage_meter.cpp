@@ -1,0 +1,93 @@
+#include "gg/explore/coverage_meter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <octomap/OcTree.h>
+
+namespace gg::explore {
+namespace {
+
+// The world-frame centre of the map voxel holding `p`, and its key packed into 48 bits.
+std::uint64_t voxelOf(const map::OccupancyMap& map, const Vec3& p, Vec3* centre) {
+  const octomap::OcTree& tree = *map.octree();
+  const Vec3 l = map.toLocal(p);
+  // The classifier's key arithmetic (double precision, map frame).
+  const octomap::OcTreeKey k(tree.coordToKey(l.x()), tree.coordToKey(l.y()),
+                             tree.coordToKey(l.z()));
+  *centre = map.toWorld(Vec3(tree.keyToCoord(k[0]), tree.keyToCoord(k[1]), tree.keyToCoord(k[2])));
+  return (std::uint64_t{k[0]} << 32) | (std::uint64_t{k[1]} << 16) | std::uint64_t{k[2]};
+}
+
+}  // namespace
+
+CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
+                             const map::RobotConfig& robot, const map::OccupancyMap& map)
+    : grid_(&truth.grid()), footprint_radius_(robot.footprintRadius()), bounds_(truth.bounds()) {
+  const double res = map.resolution();
+  column_area_m2_ = truth.resolution() * truth.resolution();
+  column_of_.assign(floor.reachable.size(), -1);
+  std::unordered_map<std::uint64_t, std::uint32_t> sensor_index, floor_index;
+  for (int j = 0; j < floor.ny; ++j) {
+    for (int i = 0; i < floor.nx; ++i) {
+      const std::size_t id = floor.index(i, j);
+      if (!floor.reachable[id] || !std::isfinite(floor.ground[id])) continue;
+      column_of_[id] = static_cast<std::int32_t>(floor_probe_.size());
+      const Vec2 xy = truth.grid().cellCenter(world::Index3(i, j, 0)).head<2>();
+      // The map's quantised ground (ground_level.h), as the robot's classifier sees it.
+      const double ground = map.groundLevel(floor.ground[id]);
+      Vec3 centre;
+      const std::uint64_t s =
+          voxelOf(map, Vec3(xy.x(), xy.y(), ground + robot.sensor_height), &centre);
+      const auto [si, s_new] =
+          sensor_index.try_emplace(s, static_cast<std::uint32_t>(sensor_probes_.size()));
+      if (s_new) sensor_probes_.push_back({centre, 0.0});
+      sensor_probes_[si->second].area_m2 += column_area_m2_;
+      const std::uint64_t f = voxelOf(map, Vec3(xy.x(), xy.y(), ground - 0.5 * res), &centre);
+      const auto [fi, f_new] =
+          floor_index.try_emplace(f, static_cast<std::uint32_t>(floor_probes_.size()));
+      if (f_new) floor_probes_.push_back(centre);
+      floor_probe_.push_back(fi->second);
+    }
+  }
+  driven_.assign(floor_probe_.size(), 0);
+  floor_known_.assign(floor_probes_.size(), 0);
+}
+
+void CoverageMeter::markDrivenOver(const Vec3& p) {
+  const double r = footprint_radius_;
+  const double res = grid_->resolution();
+  const auto lo = grid_->localIndex(Vec3(p.x() - r, p.y() - r, bounds_.min.z() + 0.5 * res));
+  const auto hi = grid_->localIndex(Vec3(p.x() + r, p.y() + r, bounds_.min.z() + 0.5 * res));
+  const world::Index3 a = lo ? *lo : world::Index3::Zero();
+  const world::Index3 b = hi ? *hi : grid_->dims() - world::Index3::Ones();
+  for (int j = std::max(0, a.y()); j <= b.y(); ++j) {
+    for (int i = std::max(0, a.x()); i <= b.x(); ++i) {
+      const std::size_t id = static_cast<std::size_t>(j) * grid_->dims().x() + i;
+      if (id >= column_of_.size() || column_of_[id] < 0) continue;
+      const Vec2 c = grid_->cellCenter(world::Index3(i, j, 0)).head<2>();
+      if ((c - p.head<2>()).squaredNorm() <= r * r) driven_[column_of_[id]] = 1;
+    }
+  }
+}
+
+Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
+  Coverage out;
+  out.reachable_m2 = column_area_m2_ * static_cast<double>(floor_probe_.size());
+  for (const Probe& s : sensor_probes_) {
+    if (map.cellState(s.point) != CellState::kUnknown) out.observed_m2 += s.area_m2;
+  }
+  for (std::size_t k = 0; k < floor_probes_.size(); ++k) {
+    floor_known_[k] = map.cellState(floor_probes_[k]) != CellState::kUnknown;
+  }
+  std::size_t floor_columns = 0;
+  for (std::size_t c = 0; c < floor_probe_.size(); ++c) {
+    floor_columns += (floor_known_[floor_probe_[c]] | driven_[c]) != 0;
+  }
+  out.floor_m2 = column_area_m2_ * static_cast<double>(floor_columns);
+  out.explored_volume_m3 = map.knownVolume(bounds_).known();
+  return out;
+}
+
+}  // namespace gg::explore

@@ -1,0 +1,96 @@
+// Coverage metrics on the hand-checked box room (94 x 94 reachable columns of 0.1 m).
+#include <gtest/gtest.h>
+
+#include "gg/config/world_loader.h"
+#include "gg/explore/coverage_meter.h"
+#include "gg/world/known_map.h"
+#include "gg/world/world_builder.h"
+
+namespace gg::explore {
+namespace {
+
+class CoverageMeterTest : public ::testing::Test {
+ protected:
+  CoverageMeterTest()
+      : truth_(world::buildWorld(
+            config::loadWorldSpec(std::string(GG_CONFIGS_DIR) + "/worlds/unit/box_room.yaml"))),
+        floor_(world::analyzeFloor(truth_, robot_)),
+        map_(map::MapConfig(), map::chooseFrameOrigin(truth_.bounds(), map::MapConfig())),
+        meter_(truth_, floor_, robot_, map_) {}
+
+  map::RobotConfig robot_;
+  world::GroundTruth truth_;
+  world::FloorAnalysis floor_;
+  map::OccupancyMap map_;
+  CoverageMeter meter_;
+};
+
+TEST_F(CoverageMeterTest, EmptyMapCoversNothing) {
+  const Coverage c = meter_.measure(map_);
+  EXPECT_NEAR(c.reachable_m2, 88.36, 1e-9);
+  EXPECT_EQ(c.observed_m2, 0.0);
+  EXPECT_EQ(c.floor_m2, 0.0);
+  EXPECT_EQ(c.explored_volume_m3, 0.0);
+}
+
+TEST_F(CoverageMeterTest, FullyKnownMapCoversEverything) {
+  world::observeGroundTruth(truth_, truth_.bounds(), map_);
+  const Coverage c = meter_.measure(map_);
+  EXPECT_NEAR(c.observedFraction(), 1.0, 1e-12);
+  EXPECT_NEAR(c.floorFraction(), 1.0, 1e-12);
+  // The bounds are 12 x 12 x 3.5 m = 504 m^3; map voxels whose centre lies inside are known.
+  EXPECT_GT(c.explored_volume_m3, 450.0);
+  EXPECT_LE(c.explored_volume_m3, 504.0 + 1e-6);
+}
+
+TEST_F(CoverageMeterTest, HalfKnownRoomIsCountedByMapVoxel) {
+  // Map voxels with centres below x = 5.0 become known: the voxel [4.8, 5.1) is the last, so the
+  // reachable columns with centres 0.35 ... 5.05 m are covered: 48 of 94 along x.
+  Aabb half = truth_.bounds();
+  half.max.x() = 5.0;
+  world::observeGroundTruth(truth_, half, map_);
+  const Coverage c = meter_.measure(map_);
+  EXPECT_NEAR(c.observed_m2, 48 * 94 * 0.01, 1e-9);
+  EXPECT_NEAR(c.floor_m2, 48 * 94 * 0.01, 1e-9);
+}
+
+TEST_F(CoverageMeterTest, DrivingOverTheFloorCoversItsFootprint) {
+  // Ground-truth columns within the 0.3 m footprint radius of (8, 5): 8 per quadrant.
+  meter_.markDrivenOver(Vec3(8.0, 5.0, 0.75));
+  const Coverage c = meter_.measure(map_);
+  EXPECT_NEAR(c.floor_m2, 32 * 0.01, 1e-9);
+  EXPECT_EQ(c.observed_m2, 0.0);
+}
+
+// Input the box room was not built for: its floor at 0.17 m and the whole room at UTM-like
+// coordinates (a shifted map frame). Known everywhere is still 100 %, and the sensor-height
+// probes sit on the map's quantised ground.
+TEST(CoverageMeterInputTest, OddFloorAndFarFrame) {
+  world::WorldSpec spec =
+      config::loadWorldSpec(std::string(GG_CONFIGS_DIR) + "/worlds/unit/box_room.yaml");
+  const Vec3 shift(500001.0, 5000001.0, 0.17);
+  spec.bounds.min += shift;
+  spec.bounds.max += shift;
+  spec.floor_height += shift.z();
+  spec.start.x += shift.x();
+  spec.start.y += shift.y();
+  for (world::WallSpec& w : spec.walls) {
+    w.from += shift.head<2>();
+    w.to += shift.head<2>();
+  }
+  const map::RobotConfig robot;
+  const world::GroundTruth truth = world::buildWorld(spec);
+  const world::FloorAnalysis floor = world::analyzeFloor(truth, robot);
+  map::OccupancyMap map(map::MapConfig(), map::chooseFrameOrigin(truth.bounds(), map::MapConfig()));
+  ASSERT_FALSE(map.frameOrigin().isZero());
+  CoverageMeter meter(truth, floor, robot, map);
+  EXPECT_EQ(meter.measure(map).observed_m2, 0.0);
+  world::observeGroundTruth(truth, truth.bounds(), map);
+  const Coverage c = meter.measure(map);
+  EXPECT_NEAR(c.reachable_m2, floor.reachable_area_m2, 1e-9);
+  EXPECT_NEAR(c.observedFraction(), 1.0, 1e-12);
+  EXPECT_NEAR(c.floorFraction(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace gg::explore
