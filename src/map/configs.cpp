@@ -32,11 +32,13 @@ double RobotConfig::footprintRadius() const {
   return shape == Shape::kCylinder ? radius : 0.5 * std::hypot(length, width);
 }
 
-bool RobotConfig::terrainTooRough(double spread, double tolerance) const {
+double RobotConfig::slopeDeg(double spread, double tolerance) const {
   constexpr double kRadToDeg = 57.29577951308232;
-  const double slope_deg =
-      std::atan2(std::max(0.0, spread - tolerance), 2.0 * footprintRadius()) * kRadToDeg;
-  return spread > max_step + tolerance || slope_deg > max_slope_deg;
+  return std::atan2(std::max(0.0, spread - tolerance), 2.0 * footprintRadius()) * kRadToDeg;
+}
+
+bool RobotConfig::terrainTooRough(double spread, double tolerance) const {
+  return spread > max_step + tolerance || slopeDeg(spread, tolerance) > max_slope_deg;
 }
 
 void RobotConfig::validate() const {

@@ -238,7 +238,7 @@ StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z,
     out.reason = terrain.reason;
     out.step_m = terrain.step;
     if (terrain.reason == StateReason::kRoughTerrain) {
-      out.slope_deg = std::atan2(terrain.step, 2.0 * robot_.footprintRadius()) * 180.0 / M_PI;
+      out.slope_deg = robot_.slopeDeg(terrain.step, tolerance_);
     }
     return out;
   }

@@ -113,8 +113,7 @@ class FloorSearch {
     }
     if (robot_.terrainTooRough(hi - lo, tol_)) {
       if (why == nullptr) return out;
-      const double slope =
-          std::atan2(std::max(0.0, hi - lo - tol_), 2.0 * robot_.footprintRadius()) * 180.0 / M_PI;
+      const double slope = robot_.slopeDeg(hi - lo, tol_);
       std::snprintf(buf, sizeof buf,
                     "untraversable: the ground under the footprint spans a step of %.2f m, a "
                     "slope of %.1f deg (limits %.2f m, %.1f deg)",

@@ -43,6 +43,9 @@ struct RobotConfig {
   /// across the footprint's diameter, exceed the slope limit. `tolerance` (half a voxel) absorbs
   /// the height quantisation of a voxel map.
   bool terrainTooRough(double spread, double tolerance) const;
+  /// The slope terrainTooRough compares with max_slope_deg: atan of (spread - tolerance, at least
+  /// 0) over the footprint's diameter, in degrees. Messages report this figure.
+  double slopeDeg(double spread, double tolerance) const;
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;
   bool operator==(const RobotConfig& o) const;

@@ -54,7 +54,7 @@ struct StateResult {
   StateReason reason = StateReason::kNone;  ///< The rule that decided a non-free state.
   /// kStep: signed height of the step (m); kRoughTerrain: height spread under the footprint (m).
   double step_m = 0.0;
-  /// kRoughTerrain: the slope across the footprint's diameter (degrees).
+  /// kRoughTerrain: the slope the rule compared with the limit (RobotConfig::slopeDeg, degrees).
   double slope_deg = 0.0;
   /// kBodyCollision: the body centre that collides (world frame).
   Vec3 body_center = Vec3::Zero();
