@@ -1,5 +1,6 @@
 #include "gg/world/reachability.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -27,6 +28,8 @@ class FloorSearch {
         if ((di * di + dj * dj) * res_ * res_ <= r2) footprint_.emplace_back(di, dj);
       }
     }
+    needed_ = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(robot.min_floor_support * footprint_.size())));
   }
 
   // Whether a cell is an obstacle or ground: occupied always, never-observed unless the policy
@@ -55,26 +58,14 @@ class FloorSearch {
                       : std::numeric_limits<double>::quiet_NaN();
   }
 
-  // Ground of the robot standing at column (i, j), or NaN when it cannot stand there.
-  double standAt(int i, int j, double ref) const { return stand(i, j, ref, nullptr).ground; }
-
-  // The robot standing at column (i, j) with its ground searched near ref; `why` (when given)
-  // receives the reason it cannot, so the flood fill's hot path formats nothing.
-  struct Stand {
-    double ground = kNo;
-    std::string why;  // empty when standable
-  };
-  Stand stand(int i, int j, double ref) const {
-    Stand out;
-    out.ground = stand(i, j, ref, &out.why).ground;
-    return out;
-  }
-  Stand stand(int i, int j, double ref, std::string* why) const {
-    Stand out;
+  // Ground of the robot standing at column (i, j) with its ground searched near ref, or NaN when
+  // it cannot stand there; `why` (when given) receives the reason, so the flood fill's hot path
+  // formats nothing.
+  double standAt(int i, int j, double ref, std::string* why = nullptr) const {
     char buf[200];
     const auto fail = [&](const char* text) {
       if (why != nullptr) *why = text;
-      return out;
+      return kNo;
     };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::size_t grounded = 0;
@@ -86,7 +77,7 @@ class FloorSearch {
       const double g = columnGround(fi, fj, ref);
       if (g == -std::numeric_limits<double>::infinity()) continue;  // unobserved: assumed level
       if (!std::isfinite(g)) {
-        if (why == nullptr) return out;
+        if (why == nullptr) return kNo;
         const Vec3 c = grid_.cellCenter(Index3(fi, fj, 0));
         std::snprintf(buf, sizeof buf,
                       std::isnan(g) ? "untraversable: drop, no floor within %.2f m of z = %.2f "
@@ -101,18 +92,16 @@ class FloorSearch {
       ++grounded;
     }
     // As the classifier's assume_level rule: enough of the footprint must have observed ground.
-    const std::size_t needed = std::max<std::size_t>(
-        1, static_cast<std::size_t>(std::ceil(robot_.min_floor_support * footprint_.size())));
-    if (grounded < needed) {
-      if (why == nullptr) return out;
+    if (grounded < needed_) {
+      if (why == nullptr) return kNo;
       std::snprintf(buf, sizeof buf,
                     "unobserved floor: only %zu of %zu footprint columns have observed ground "
                     "(need %zu)",
-                    grounded, footprint_.size(), needed);
+                    grounded, footprint_.size(), needed_);
       return fail(buf);
     }
     if (robot_.terrainTooRough(hi - lo, tol_)) {
-      if (why == nullptr) return out;
+      if (why == nullptr) return kNo;
       const double slope = robot_.slopeDeg(hi - lo, tol_);
       std::snprintf(buf, sizeof buf,
                     "untraversable: the ground under the footprint spans a step of %.2f m, a "
@@ -121,7 +110,7 @@ class FloorSearch {
       return fail(buf);
     }
     if (std::abs(hi - ref) > robot_.max_step + tol_) {
-      if (why == nullptr) return out;
+      if (why == nullptr) return kNo;
       std::snprintf(buf, sizeof buf, "untraversable: a step of %.2f m (limit %.2f m)", hi - ref,
                     robot_.max_step);
       return fail(buf);
@@ -133,7 +122,7 @@ class FloorSearch {
       for (int k = k0; k <= k1; ++k) {
         const Index3 l(i + di, j + dj, k);
         if (solid(grid_.atOr(l, CellState::kFree))) {
-          if (why == nullptr) return out;
+          if (why == nullptr) return kNo;
           const Vec3 c = grid_.cellCenter(l);
           std::snprintf(buf, sizeof buf,
                         "body collision: the body overlaps a %s cell at (%.2f, %.2f, %.2f)",
@@ -143,8 +132,7 @@ class FloorSearch {
         }
       }
     }
-    out.ground = hi;
-    return out;
+    return hi;
   }
 
   static constexpr double kNo = std::numeric_limits<double>::quiet_NaN();
@@ -156,6 +144,7 @@ class FloorSearch {
   double tol_;
   bool unknown_solid_;
   std::vector<std::pair<int, int>> footprint_;
+  std::size_t needed_ = 1;  // footprint columns that must have observed ground
 };
 
 // A height for messages, in metres with centimetres.
@@ -219,12 +208,12 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       throw ConfigError(where.str() + " has no floor below the probe height z = " + metres(*probe));
     }
     out.start_ground_source = "the first surface below the probe height z = " + metres(*probe);
-    const FloorSearch::Stand st = search.stand(si, sj, start_ground);
-    if (!std::isfinite(st.ground)) {
+    std::string why;
+    g0 = search.standAt(si, sj, start_ground, &why);
+    if (!std::isfinite(g0)) {
       throw ConfigError(where.str() + " is not standable on the surface at z = " +
-                        metres(start_ground) + ": " + st.why);
+                        metres(start_ground) + ": " + why);
     }
-    g0 = st.ground;
   } else {
     std::string first_why;
     double first_surface = std::numeric_limits<double>::quiet_NaN();
@@ -238,12 +227,12 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       // its spare free border there), not a floor: the body must fit below the grid's top cell.
       if (surface + robot.ground_clearance + robot.body_height > b.max.z() - res) break;
       ++surfaces;
-      const FloorSearch::Stand st = search.stand(si, sj, surface);
-      if (std::isfinite(st.ground)) {
+      std::string why;
+      g0 = search.standAt(si, sj, surface, &why);
+      if (std::isfinite(g0)) {
         start_ground = surface;
-        g0 = st.ground;
       } else if (first_why.empty()) {
-        first_why = st.why;
+        first_why = why;
         first_surface = surface;
       }
     }
