@@ -105,11 +105,14 @@ std::unique_ptr<octomap::OcTree> readOctree(const std::string& path) {
   return std::make_unique<octomap::OcTree>(*m.octree());
 }
 
-std::optional<world::UnknownCells> parseUnknown(const std::string& v) {
+// `source.unknown`: auto (nullopt) or one of the UnknownCells spellings.
+std::optional<world::UnknownCells> parseUnknown(YamlMap& m, const std::string& v) {
   if (v == "auto") return std::nullopt;
-  if (v == "unobserved") return world::UnknownCells::kUnobserved;
-  if (v == "occupied") return world::UnknownCells::kOpaque;
-  return world::UnknownCells::kFree;
+  for (const world::UnknownCells u : {world::UnknownCells::kUnobserved,
+                                      world::UnknownCells::kOpaque, world::UnknownCells::kFree}) {
+    if (v == world::toString(u)) return u;
+  }
+  m.fail("unknown", "expected 'auto', 'unobserved', 'occupied' or 'free', got '" + v + "'");
 }
 
 world::GroundTruth fromFile(const std::string& path, const std::string& name,
@@ -176,11 +179,7 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
     if (file.empty()) s.fail("file", "is required");
     spec.source_file =
         fs::path(file).is_absolute() ? file : (fs::path(path).parent_path() / file).string();
-    spec.source_unknown = s.string("unknown", spec.source_unknown);
-    if (spec.source_unknown != "auto" && spec.source_unknown != "unobserved" &&
-        spec.source_unknown != "occupied" && spec.source_unknown != "free") {
-      s.fail("unknown", "expected 'auto', 'unobserved', 'occupied' or 'free'");
-    }
+    spec.source_unknown = parseUnknown(s, s.string("unknown", "auto"));
     const std::string fill = s.string("fill", "surface");
     if (fill != "surface" && fill != "solid") s.fail("fill", "expected 'surface' or 'solid'");
     spec.source_solid = fill == "solid";
@@ -213,9 +212,8 @@ world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& o) {
     // A source file carries no start height: without a probe the start stands on the lowest
     // standable surface of its column (analyzeFloor).
     const std::optional<double> probe = o.start_probe_z ? o.start_probe_z : spec.start_probe_z;
-    return fromFile(spec.source_file, spec.name, parseUnknown(spec.source_unknown),
-                    spec.source_solid, o.mesh_resolution.value_or(spec.resolution), spec.start,
-                    probe);
+    return fromFile(spec.source_file, spec.name, spec.source_unknown, spec.source_solid,
+                    o.mesh_resolution.value_or(spec.resolution), spec.start, probe);
   }
   if (!o.start) {
     throw ConfigError(path + ": an octree or mesh file carries no start pose; pass one (--start)");

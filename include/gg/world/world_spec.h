@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gg/common/types.h"
+#include "gg/world/ground_truth.h"
 
 namespace gg::world {
 
@@ -95,10 +96,10 @@ struct WorldSpec {
   double floor_thickness = 0.2;
   /// Ground truth from a file (.bt/.ot/.stl/.obj/.ply) instead of, or below, the primitives.
   std::string source_file;
-  /// For octree files: what never-observed cells are (`source.unknown`): auto (default:
-  /// unobserved for a scan's octree, free for a file without any free cell, such as
-  /// ground_truth.bt), unobserved, occupied (opaque) or free. See world::UnknownCells.
-  std::string source_unknown = "auto";
+  /// For octree files: what never-observed cells are (`source.unknown`: unobserved, occupied =
+  /// kOpaque, or free). Unset = `auto`: unobserved for a scan's octree, free for a file without
+  /// any free cell, such as ground_truth.bt. See world::UnknownCells.
+  std::optional<UnknownCells> source_unknown;
   bool source_solid = false;  ///< For meshes: fill closed volumes.
   bool has_floor = true;
   std::vector<WallSpec> walls;
