@@ -67,9 +67,9 @@ Command addPlanCommand(CLI::App& app) {
     const double plan_ms = session.planMilliseconds();
     const planners::ExplorationRRG& planner = session.planner();
     const map::OccupancyMap& map = session.map();
-    auto* ranker = &session.ranker();
+    planners::GainRanker& ranker = session.ranker();
     const ExplorationTree& tree = planner.getExplorationTree();
-    const gain::RankingResult& r = ranker->lastResult();
+    const gain::RankingResult& r = ranker.lastResult();
     const config::PlannerFile& file = options.planner;
     std::size_t labels[4] = {0, 0, 0, 0};
     for (const ExpansionFailure& f : tree.failures) ++labels[static_cast<int>(f.label)];
@@ -79,7 +79,7 @@ Command addPlanCommand(CLI::App& app) {
     const std::vector<Vec3> path = found ? session.path() : std::vector<Vec3>();
     std::filesystem::create_directories(o->out);
     const std::string png = (std::filesystem::path(o->out) / "plan.png").string();
-    io::writePng(png, drawPlan(map, tree, ranker->ranker().lastHull(), path,
+    io::writePng(png, drawPlan(map, tree, ranker.ranker().lastHull(), path,
                                planner.getWindowHalfX() + 1.0, 20.0));
     std::printf("world:            %s, start (%.2f, %.2f, %.2f), %d scans, floor policy %s\n",
                 truth.name().c_str(), sensor.x(), sensor.y(), sensor.z(), o->scans,
