@@ -38,8 +38,9 @@ gg_add_library(io
 # config is the only module that includes yaml-cpp.
 gg_add_library(config
   SOURCES config/yaml_reader.cpp config/world_loader.cpp config/planner_loader.cpp
+          config/explore_loader.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
-  PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull
+  PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull gg::explore
   PRIVATE_DEPS yaml-cpp)
 
 if(GG_BUILD_TOOLS)
@@ -49,9 +50,16 @@ if(GG_BUILD_TOOLS)
   target_link_libraries(gg_plan_session PUBLIC gg::config gg::sensor gg::planners_gain)
   gg_set_target_properties(gg_plan_session)
   add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp
-                           tools/plan_command.cpp tools/plan_picture.cpp)
+                           tools/plan_command.cpp tools/plan_picture.cpp tools/explore_command.cpp
+                           tools/explore_output.cpp)
   target_link_libraries(graphgain PRIVATE gg_plan_session gg::config gg::io gg::sensor
-                                          gg::planners_gain CLI11::CLI11)
+                                          gg::planners_gain gg::explore CLI11::CLI11)
+  # Where `graphgain explore` finds scripts/plot_exploration: the source tree, or the install.
+  target_compile_definitions(graphgain PRIVATE
+    GG_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+    GG_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graphgain/scripts")
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_exploration
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/graphgain/scripts)
   gg_set_target_properties(graphgain)
   install(TARGETS graphgain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
@@ -59,9 +67,11 @@ endif()
 # The hull and gain modules (OMPL-free) have their own list file.
 include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake OPTIONAL)
 
-# explore: the exploration loop's OMPL-free parts (coverage metrics).
+# explore: the exploration loop (coverage metrics, robot, global graph, the loop). Its sources
+# never include OMPL: the local stage's OMPL objects live behind planners/local_stage.h.
 gg_add_library(explore
-  SOURCES explore/coverage_meter.cpp
+  SOURCES explore/coverage_meter.cpp explore/explore_config.cpp explore/global_graph.cpp
+          explore/robot_driver.cpp explore/explorer.cpp explore/explorer_run.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
-  PUBLIC_DEPS gg::map gg::world
+  PUBLIC_DEPS gg::map gg::world gg::sensor gg::gain gg::planners_gain
   PRIVATE_DEPS gg_octomap)

@@ -18,9 +18,16 @@ endfunction()
 
 gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classifier.cpp DEPS gg::map)
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
-            DEPS gg::world gg::config gg_octomap)
-gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp
+                                 world/test_railing_alcove.cpp
+            DEPS gg::world gg::config gg::sensor gg_octomap)
+gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
             DEPS gg::explore gg::config)
+# Whole explorations of a small world: an integration test (too slow for the sanitizer pass).
+add_executable(test_gg_explorer explore/test_explorer.cpp)
+target_link_libraries(test_gg_explorer PRIVATE gg::explore gg::config GTest::gtest_main)
+target_compile_definitions(test_gg_explorer PRIVATE GG_TESTS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gg_set_target_properties(test_gg_explorer)
+gtest_discover_tests(test_gg_explorer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 600)
 gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp io/test_canvas.cpp DEPS gg::io)
 gg_add_test(test_gg_sensor SOURCES sensor/test_lidar.cpp DEPS gg::sensor gg::config gg_octomap)
 
@@ -55,6 +62,16 @@ if(GG_BUILD_TOOLS)
            COMMAND sh -c "\"$<TARGET_FILE:graphgain>\" world --config \"${CMAKE_CURRENT_SOURCE_DIR}/data/bad_world_start_in_wall.yaml\" --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit2\" 2>&1 | grep -q 'inside an obstacle' && { \"$<TARGET_FILE:graphgain>\" world --config \"${CMAKE_CURRENT_SOURCE_DIR}/data/bad_world_start_in_wall.yaml\" --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit2\" >/dev/null 2>&1; test $? -eq 2; }")
   set_tests_properties(cli_plan_exits_3_without_viewpoint cli_world_exits_2_on_start_in_wall
                        PROPERTIES LABELS cli TIMEOUT 300)
+  # graphgain explore: outputs, byte-identical determinism, SIGINT, bad input.
+  add_test(NAME cli_explore
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explore_cli.sh $<TARGET_FILE:graphgain>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/explore)
+  set_tests_properties(cli_explore PROPERTIES LABELS cli TIMEOUT 600)
+  # The plotting script on a synthetic but complete exploration folder (77: no matplotlib).
+  add_test(NAME plot_exploration
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_exploration.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
+  set_tests_properties(plot_exploration PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
   # The tool's planning iteration on floors at any height, ramps, real maps and far coordinates.
   gg_add_test(test_gg_real_input SOURCES integration/test_real_input.cpp DEPS gg_plan_session)
   if(EXISTS "${GG_SHARED_DATA_DIR}/geb079.bt")

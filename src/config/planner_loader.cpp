@@ -4,6 +4,7 @@
 #include <optional>
 #include <system_error>
 
+#include "planner_sections.h"
 #include "yaml_reader.h"
 
 #include "gg/common/error.h"
@@ -98,9 +99,7 @@ void readHull(YamlMap& h, hull::HullConfig& c) {
 
 }  // namespace
 
-PlannerFile loadPlannerFile(const std::string& path) {
-  YamlMap top(loadYamlFile(path), path, "");
-  PlannerFile out;
+void readPlannerSections(YamlMap& top, const std::string& path, PlannerFile& out) {
   try {
     std::optional<double> planner_window[2];
     if (top.has("planner")) {
@@ -121,7 +120,6 @@ PlannerFile loadPlannerFile(const std::string& path) {
       readHull(h, out.hull);
       h.finish();
     }
-    top.finish();
     joinWindows(path, planner_window, gain_window_given, out);
     out.gain.validate();
     out.hull.validate();
@@ -130,6 +128,13 @@ PlannerFile loadPlannerFile(const std::string& path) {
     if (what.rfind(path, 0) == 0) throw;
     throw ConfigError(path + ": " + what);
   }
+}
+
+PlannerFile loadPlannerFile(const std::string& path) {
+  YamlMap top(loadYamlFile(path), path, "");
+  PlannerFile out;
+  readPlannerSections(top, path, out);
+  top.finish();
   return out;
 }
 

@@ -130,7 +130,8 @@ OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
   return map;
 }
 
-void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origin) {
+void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origin,
+                              bool update_inner) {
   octomap::Pointcloud& cloud = scratch_;
   cloud.clear();
   // Converted to the map frame in double precision first, so that far coordinates keep their
@@ -146,11 +147,18 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
   // Lazy evaluation with discretisation is 1.6-2x faster; inner nodes must then be refreshed,
   // or FCL, which prunes its descent on inner values, would not see the new obstacles.
   tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true, /*discretize=*/true);
-  tree_->updateInnerOccupancy();
+  inner_pending_ = true;
+  if (update_inner) updateInner();
   ++revision_;
 }
 
-void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state) {
+void OccupancyMap::updateInner() {
+  if (!inner_pending_) return;
+  tree_->updateInnerOccupancy();
+  inner_pending_ = false;
+}
+
+void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bool update_inner) {
   for (const Vec3& w : points) {
     const Vec3 p = toLocal(w);
     octomap::OcTreeKey key;
@@ -163,7 +171,8 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state) {
       tree_->setNodeValue(key, v, /*lazy_eval=*/true);
     }
   }
-  tree_->updateInnerOccupancy();
+  inner_pending_ = true;
+  if (update_inner) updateInner();
   ++revision_;
 }
 

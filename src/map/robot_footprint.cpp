@@ -11,8 +11,8 @@ Vec3 standingSensorPosition(const OccupancyMap& map, const RobotConfig& robot, d
   return Vec3(x, y, map.groundLevel(surface_z) + robot.sensor_height);
 }
 
-void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot,
-                          const Vec3& sensor_position) {
+void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot, const Vec3& sensor_position,
+                          bool update_inner) {
   const octomap::OcTree& tree = *map.octree();
   const double res = map.resolution();
   // The quantised ground (idempotent, so a sensor placed by standingSensorPosition or a planner
@@ -35,8 +35,8 @@ void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot,
               map.toWorld(Vec3(cx, cy, tree.keyToCoord(static_cast<octomap::key_type>(kz)))));
         }
       });
-  map.setCells(body, CellState::kFree);
-  map.setCells(floor, CellState::kOccupied);
+  map.setCells(body, CellState::kFree, /*update_inner=*/false);
+  map.setCells(floor, CellState::kOccupied, update_inner);
 }
 
 }  // namespace gg::map

@@ -37,6 +37,8 @@ Command addWorldCommand(CLI::App& app);
 Command addScanCommand(CLI::App& app);
 /// `graphgain plan`: one local planning iteration (ExplorationRRG + hull + gain) at the start.
 Command addPlanCommand(CLI::App& app);
+/// `graphgain explore`: a whole exploration run (metrics, CSV data, map.bt, pictures).
+Command addExploreCommand(CLI::App& app);
 
 }  // namespace gg::tools
 

@@ -1,4 +1,4 @@
-// graphgain: the command-line front end (world, scan, plan; explore and bench come later).
+// graphgain: the command-line front end (world, scan, plan, explore; bench comes later).
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   commands["world"] = gg::tools::addWorldCommand(app);
   commands["scan"] = gg::tools::addScanCommand(app);
   commands["plan"] = gg::tools::addPlanCommand(app);
+  commands["explore"] = gg::tools::addExploreCommand(app);
   CLI11_PARSE(app, argc, argv);
   const std::string name = app.get_subcommands().front()->get_name();
   try {

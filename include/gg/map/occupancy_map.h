@@ -68,11 +68,20 @@ class OccupancyMap {
 
   /// Integrates one scan (world-frame points, sensor origin). Points farther than max_range
   /// carve free space up to max_range and mark nothing occupied, so a simulated LiDAR reports a
-  /// miss as a point beyond max_range. Inner nodes are updated before returning.
-  void insertScan(const std::vector<Vec3>& points, const Vec3& origin);
+  /// miss as a point beyond max_range. Inner nodes are updated before returning unless
+  /// `update_inner` is false: cellState() (leaf lookups) is then exact at once, but FCL, which
+  /// prunes its descent on inner values, needs updateInner() before the next collision query.
+  /// An exploration loop defers it over the scans between two plans (a whole-tree pass per scan
+  /// was its largest cost).
+  void insertScan(const std::vector<Vec3>& points, const Vec3& origin, bool update_inner = true);
+  /// Refreshes the inner nodes after insertScan(..., false); cheap when nothing is pending.
+  void updateInner();
+  /// True while scans inserted without the inner update are pending.
+  bool innerPending() const { return inner_pending_; }
 
   /// Forces cells to a state (kUnknown deletes them); used for ground contact and tests.
-  void setCells(const std::vector<Vec3>& points, CellState state);
+  /// `update_inner` as for insertScan().
+  void setCells(const std::vector<Vec3>& points, CellState state, bool update_inner = true);
 
   /// State of the voxel containing p; points outside the addressable octree are unknown.
   CellState cellState(const Vec3& p) const;
@@ -100,6 +109,7 @@ class OccupancyMap {
   std::shared_ptr<octomap::OcTree> tree_;
   octomap::Pointcloud scratch_;  // reused by insertScan so that scans do not allocate
   std::uint64_t revision_ = 0;
+  bool inner_pending_ = false;
 };
 
 /// Writes an octree whose coordinates are world minus `frame_origin` as a .bt file (temporary

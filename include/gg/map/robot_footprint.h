@@ -23,7 +23,9 @@ Vec3 standingSensorPosition(const OccupancyMap& map, const RobotConfig& robot, d
 /// robot's own state classifies as free on flat ground at any floor height. The exploration loop
 /// calls this at every pose, as a ground robot's odometry and terrain contact provide this
 /// knowledge.
-void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot, const Vec3& sensor_position);
+/// `update_inner` as for OccupancyMap::insertScan (the loop defers it to its next plan).
+void insertRobotFootprint(OccupancyMap& map, const RobotConfig& robot, const Vec3& sensor_position,
+                          bool update_inner = true);
 
 }  // namespace gg::map
 

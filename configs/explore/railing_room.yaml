@@ -1,0 +1,52 @@
+# Exploration of the railing room (configs/worlds/railing_room.yaml) with DSVP's indoor
+# settings on graphgain's defaults. Every section is optional; the values written here are the
+# defaults, so that this file documents them (the keys are checked strictly).
+world: ../worlds/railing_room.yaml
+seed: 1
+shadow_gain: false
+robot:              # CMU's ground vehicle body as a cylinder, DSVP's 0.75 m sensor height
+  shape: cylinder
+  radius: 0.3
+  body_height: 0.4
+  ground_clearance: 0.2
+  sensor_height: 0.75
+  max_step: 0.2
+  max_slope_deg: 30.0
+  unobserved_floor: assume_level
+sensor:             # Velodyne VLP-16 at the CMU simulator's 5 Hz, DSVP's 15 m map range
+  num_beams: 16
+  vertical_min_deg: -15.0
+  vertical_max_deg: 15.0
+  horizontal_samples: 360
+  max_range: 15.0
+  rate_hz: 5.0
+map:                # DSVP's indoor OctoMap
+  resolution: 0.3
+  occupancy_threshold: 0.7
+  max_range: 15.0
+planner:            # ExplorationRRG (declareParam names); the window follows gain
+  min_extension: 0.8
+  max_extension: 1.0
+  connection_radius: 3.0
+  min_vertex_spacing: 0.8
+  max_new_nodes: 200
+  min_new_nodes_with_gain: 120
+gain:
+  method: graph     # graph | unknown
+  range_m: 5.0
+  min_effective_gain: 10.0
+  window_half_extent_m: [15.0, 15.0, 5.0]
+hull:
+  downsample_cell: 0.5
+  max_edge_length: 1.2
+  narrow_gap_length: 1.2
+loop:
+  max_speed_mps: 2.0
+  max_yaw_rate_dps: 90.0
+  control_dt_s: 0.05
+  replan_period_s: 2.0
+  no_gain_windows: 2
+  clean_radius_m: 3.0
+  max_iterations: 3000
+  max_sim_time_s: 3600.0
+  stall_time_s: 300.0

@@ -1,0 +1,92 @@
+#ifndef GG_EXPLORE_EXPLORE_CONFIG_H_
+#define GG_EXPLORE_EXPLORE_CONFIG_H_
+
+#include <map>
+#include <string>
+
+#include "gg/gain/gain_config.h"
+#include "gg/hull/hull_config.h"
+#include "gg/map/map_config.h"
+#include "gg/map/robot_config.h"
+#include "gg/sensor/lidar_config.h"
+
+namespace gg::explore {
+
+/// Settings of the exploration loop (the `loop` section of configs/explore/*.yaml).
+struct LoopConfig {
+  /// Top speed (CMU's ground vehicle: 2 m/s) and turn-rate limit (deg/s).
+  double max_speed_mps = 2.0;
+  double max_yaw_rate_dps = 90.0;
+  /// Simulated time step of the robot's motion; every step is checked against the ground truth.
+  double control_dt_s = 0.05;
+  /// The robot turns in place while the heading error exceeds this, else drives and steers.
+  double turn_in_place_deg = 20.0;
+  /// A waypoint counts as reached within this distance (m).
+  double waypoint_tolerance_m = 0.1;
+  /// At every scan the robot checks this much of its path ahead against its map (the classifier's
+  /// motion check) and stops before an obstacle it has just seen (CMU's stack: the local
+  /// planner on the terrain map), so it replans instead of driving into it.
+  double lookahead_m = 2.0;
+  /// The local stage replans after this much simulated time of driving (or on reaching the
+  /// viewpoint): at 2 m/s the robot drives at most 4 m of a plan before the next.
+  double replan_period_s = 2.0;
+  /// Consecutive local iterations without a viewpoint before the global stage relocates the
+  /// robot (DSVP's indoor keepTryingNum is 3 extra growths; the issue: 2-3 windows).
+  int no_gain_windows = 2;
+  /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the
+  /// local stage has just looked there and found nothing (DSVP "cleans" frontiers within 3 m).
+  double clean_radius_m = 3.0;
+  /// Candidates within this x/y distance of a new local graph's node are rescored by it.
+  double candidate_refresh_m = 1.0;
+  /// Local graph nodes closer than this (3-D) to a global node are merged into it.
+  double merge_distance_m = 0.05;
+  /// Simulated time between two coverage samples (coverage.csv, stall detection).
+  double coverage_period_s = 1.0;
+  /// A full turn in place at start-up, scanning (DSVP's robots start with a short move).
+  bool startup_turn = true;
+  /// Caps: local + global iterations and simulated time; stall: no observed-coverage gain
+  /// (> stall_min_gain, as a fraction) for this long.
+  int max_iterations = 3000;
+  double max_sim_time_s = 3600.0;
+  double stall_time_s = 300.0;
+  double stall_min_gain = 1e-4;
+  /// Drive back to the start when no candidate is left (DSVP's "return home").
+  bool return_home = false;
+  /// Wall-clock safety limit of one local planning iteration.
+  double planner_time_limit_s = 30.0;
+
+  /// Throws gg::ConfigError naming every invalid field.
+  void validate() const;
+};
+
+/// RobotConfig's defaults with RobotConfig::UnobservedFloor::kAssumeLevel.
+inline map::RobotConfig assumeLevelRobot() {
+  map::RobotConfig r;
+  r.unobserved_floor = map::RobotConfig::UnobservedFloor::kAssumeLevel;
+  return r;
+}
+
+/// Everything an exploration run needs besides the world: one configs/explore/*.yaml.
+struct ExploreConfig {
+  /// The robot; unobserved floor is assumed level (DSVP's terrain map), since a VLP-16 at
+  /// 0.75 m never sees the floor within 2.8 m of itself and a strict robot could not leave a
+  /// small room.
+  map::RobotConfig robot = assumeLevelRobot();
+  sensor::LidarConfig sensor;
+  map::MapConfig map;
+  /// ExplorationRRG's parameters (declareParam names); the window follows the gain's.
+  std::map<std::string, std::string> planner_params;
+  gain::GainConfig gain;
+  hull::HullConfig hull;
+  LoopConfig loop;
+  /// Evaluate the other gain on the same trees at every iteration (timed, not deciding).
+  bool shadow_gain = false;
+  unsigned seed = 1;
+
+  /// Validates every part. @throws gg::ConfigError.
+  void validate() const;
+};
+
+}  // namespace gg::explore
+
+#endif  // GG_EXPLORE_EXPLORE_CONFIG_H_

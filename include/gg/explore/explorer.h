@@ -1,0 +1,180 @@
+#ifndef GG_EXPLORE_EXPLORER_H_
+#define GG_EXPLORE_EXPLORER_H_
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gg/common/exploration_tree.h"
+#include "gg/explore/coverage_meter.h"
+#include "gg/explore/explore_config.h"
+#include "gg/explore/global_graph.h"
+#include "gg/explore/robot_driver.h"
+#include "gg/gain/exploration_ranker.h"
+#include "gg/hull/labeled_polygon.h"
+#include "gg/map/occupancy_map.h"
+#include "gg/world/ground_truth.h"
+#include "gg/world/reachability.h"
+
+namespace gg::explore {
+
+/// Which part of the loop the robot is in.
+enum class Stage { kStartup, kLocal, kGlobal };
+const char* toString(Stage s);
+
+/// Why an exploration ended.
+enum class Termination {
+  kNoCandidates,  ///< The global stage found no candidate left: explored out.
+  kReturnedHome,  ///< As kNoCandidates, then the robot drove back to its start.
+  kIterationCap,  ///< LoopConfig::max_iterations.
+  kSimTimeCap,    ///< LoopConfig::max_sim_time_s.
+  kStalled,       ///< No observed-coverage gain for LoopConfig::stall_time_s.
+  kInterrupted,   ///< The caller's stop flag (SIGINT / SIGTERM in the tool).
+};
+const char* toString(Termination t);
+
+/// What one local or global iteration decided.
+enum class Outcome { kLocalPlan, kNoGain, kInvalidStart, kGlobalPlan, kNoCandidate };
+const char* toString(Outcome o);
+
+/// One coverage sample (LoopConfig: every coverage period of simulated time).
+struct CoverageSample {
+  double t_s = 0.0;
+  double observed = 0.0;  ///< Observed coverage fraction.
+  double floor = 0.0;     ///< Floor-surface coverage fraction.
+  double explored_volume_m3 = 0.0;
+  double distance_m = 0.0;
+};
+
+/// One control step of the robot.
+struct TrajectorySample {
+  double t_s = 0.0;
+  Vec3 sensor = Vec3::Zero();  ///< Sensor position (world frame).
+  double yaw = 0.0;
+  Stage stage = Stage::kStartup;
+};
+
+/// Wall-clock time of the phases of one iteration (ms); not deterministic.
+struct PhaseTimes {
+  double scan_ms = 0.0;         ///< Ray casting and map insertion since the previous iteration.
+  double tree_ms = 0.0;         ///< Graph growth: solve() minus its rankings.
+  double hull_ms = 0.0;         ///< Every hull the planner's rankings built.
+  double gain_ms = 0.0;         ///< Every volumetric gain and score of those rankings.
+  double final_gain_ms = 0.0;   ///< Hull + volumetric gain of the final ranking alone.
+  double shadow_gain_ms = 0.0;  ///< Hull + gain of the other method on the final tree.
+  double selection_ms = 0.0;    ///< Global-graph merge, candidates, path adoption.
+  double global_ms = 0.0;       ///< Global stage: relocation search (A*).
+};
+
+/// One iteration of the loop (deterministic for a given config and seed).
+struct IterationRecord {
+  int iteration = 0;
+  double t_s = 0.0;
+  Stage stage = Stage::kLocal;
+  std::size_t nodes = 0, edges = 0;
+  std::size_t failures[4] = {0, 0, 0, 0};  ///< By PointLabel (index 0 unused).
+  std::size_t carried_vch = 0;             ///< Failure records carried from earlier windows.
+  int best_node = -1;
+  double best_gain_m3 = 0.0;
+  double best_score = 0.0;
+  Outcome outcome = Outcome::kNoGain;
+  bool hit_time_limit = false;
+  PhaseTimes wall;
+};
+
+/// A collision: a control step the ground truth did not allow.
+struct CollisionEvent {
+  double t_s = 0.0;
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+};
+
+/// The outcome of a run.
+struct ExploreResult {
+  Termination termination = Termination::kInterrupted;
+  /// False only when the run was interrupted (every other ending is a finished run).
+  bool completed = false;
+  double sim_time_s = 0.0;
+  double distance_m = 0.0;
+  Coverage coverage;         ///< At the end.
+  double graph_reach = 0.0;  ///< See Explorer::graphReach().
+  std::optional<double> time_to_95_s, time_to_99_s;
+  int local_iterations = 0, global_relocations = 0;
+  int planner_time_limits = 0;  ///< Iterations whose solve() hit the wall-clock safety limit.
+  /// Times the robot stopped because its map showed an obstacle on the path ahead.
+  int obstacle_stops = 0;
+  std::vector<CollisionEvent> collisions;
+  std::vector<CoverageSample> coverage_samples;
+  std::vector<TrajectorySample> trajectory;
+  std::vector<IterationRecord> iterations;
+  double wall_s = 0.0;
+};
+
+/// What a snapshot picture needs, handed to Hooks::snapshot after an iteration's ranking.
+struct SnapshotView {
+  const IterationRecord& record;
+  Vec3 sensor;
+  double yaw;
+  const ExplorationTree& tree;
+  const gain::RankingResult& ranking;  ///< The deciding method's final ranking.
+  const hull::LabeledPolygon& hull;    ///< Map frame: add frame_origin.
+  Vec3 frame_origin;
+  const std::vector<double>& graph_gain;    ///< Per node, m^3 (computed for the snapshot).
+  const std::vector<double>& unknown_gain;  ///< Per node, m^3.
+  Aabb window;
+  const map::OccupancyMap& map;
+};
+
+/// Live progress, once per iteration.
+struct Progress {
+  double t_s = 0.0;
+  double observed = 0.0;
+  int iteration = 0;
+  Stage stage = Stage::kStartup;
+};
+
+/// What the caller of Explorer::run() observes and controls; every member is optional.
+struct ExploreHooks {
+  std::function<void(const Progress&)> progress;
+  /// Whether iteration i wants a snapshot (both gains are then computed on its tree).
+  std::function<bool(int)> wants_snapshot;
+  std::function<void(const SnapshotView&)> snapshot;
+  const std::atomic<bool>* stop = nullptr;  ///< Set to end the run as kInterrupted.
+};
+
+/// The exploration loop: a simulated ground robot explores a ground truth with the local stage
+/// (ExplorationRRG in a sliding window, seeded with its previous graph and V_ch), the deciding
+/// gain (GainConfig::method) and DSVP's global stage, sensing with a simulated LiDAR at its rate
+/// in simulated time. See the README's "Exploration loop" for the order of events.
+class Explorer {
+ public:
+  using Hooks = ExploreHooks;
+
+  /// Analyses the floor, builds the map, the sensor and the planner.
+  /// @throws ConfigError / InputError on invalid settings or a start that is not standable.
+  Explorer(const world::GroundTruth& truth, const ExploreConfig& config);
+  ~Explorer();
+  Explorer(const Explorer&) = delete;
+  Explorer& operator=(const Explorer&) = delete;
+
+  /// Runs to termination. Call once.
+  ExploreResult run(const Hooks& hooks = Hooks());
+
+  const map::OccupancyMap& map() const;
+  const world::FloorAnalysis& floor() const;
+  const GlobalGraph& globalGraph() const;
+  /// Fraction of the reachable floor within `radius` (x/y) of a global-graph node standing on
+  /// the same ground (within the step limit): where the RRG expanded.
+  double graphReach(double radius = 1.0) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gg::explore
+
+#endif  // GG_EXPLORE_EXPLORER_H_

@@ -1,0 +1,84 @@
+#ifndef GG_EXPLORE_ROBOT_DRIVER_H_
+#define GG_EXPLORE_ROBOT_DRIVER_H_
+
+#include <cstddef>
+#include <vector>
+
+#include "gg/common/types.h"
+#include "gg/explore/explore_config.h"
+#include "gg/world/dense_grid.h"
+#include "gg/world/reachability.h"
+
+namespace gg::explore {
+
+/// The simulated robot's pose: where it stands (x, y, heading) and its ground height.
+struct RobotPose {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+  double ground_z = 0.0;  ///< The ground truth's floor surface under the robot.
+};
+
+/// What one control step did.
+enum class StepResult {
+  kMoved,    ///< The robot turned and/or advanced.
+  kReached,  ///< The robot is at the last waypoint.
+  kBlocked,  ///< The next position is not standable in the ground truth: a collision.
+};
+
+/// Drives the simulated ground robot along a polyline of waypoints with a speed limit and a
+/// turn-rate limit: it turns in place while the heading error exceeds turn_in_place_deg, and
+/// otherwise drives at top speed (scaled by the cosine of the error) while steering toward the
+/// waypoint, so it stays close to the straight edges the planner checked.
+///
+/// Every step is checked against the ground truth with the robot's body: the new position must
+/// lie in a column the floor analysis found standable and reachable (its whole footprint on
+/// ground within the step and slope limits, no solid ground-truth cell overlapping the body;
+/// see world::analyzeFloor), with a ground height within the step limit of the current one. A
+/// step that fails is not taken and is reported as kBlocked (the loop counts it as a collision).
+class RobotDriver {
+ public:
+  /// Keeps references to the floor analysis and the ground truth's grid; both must outlive it.
+  RobotDriver(const world::FloorAnalysis& floor, const world::DenseGrid& grid,
+              const map::RobotConfig& robot, const LoopConfig& loop);
+
+  /// Replaces the waypoints (sensor positions; the robot steers by their x and y).
+  void setPath(const std::vector<Vec3>& waypoints);
+  /// The waypoints still ahead, the current one first, until `distance` (x/y) of path from
+  /// (x, y) is covered: what the robot checks against its map as it drives.
+  std::vector<Vec3> lookahead(double x, double y, double distance) const;
+  void clearPath() {
+    path_.clear();
+    next_ = 0;
+  }
+  bool hasPath() const { return next_ < path_.size(); }
+  /// Index of the current waypoint in the path given to setPath().
+  std::size_t nextIndex() const { return next_; }
+  /// Waypoints left, the current one included.
+  std::size_t remainingWaypoints() const { return path_.size() - next_; }
+
+  /// One control step of `dt` seconds from `pose` (updated in place). `distance` grows by the
+  /// distance driven.
+  StepResult step(RobotPose& pose, double dt, double* distance);
+  /// Turns in place by at most the turn-rate limit toward `target_yaw` (start-up turn).
+  void turn(RobotPose& pose, double dt, double target_yaw) const;
+
+  /// The ground-truth ground of the reachable column at (x, y), or NaN when it is not
+  /// reachable floor (outside the world, not standable, or not connected to the start).
+  double reachableGround(double x, double y) const;
+
+ private:
+  const world::FloorAnalysis& floor_;
+  const world::DenseGrid& grid_;
+  map::RobotConfig robot_;
+  LoopConfig loop_;
+  std::vector<Vec3> path_;
+  std::size_t next_ = 0;
+};
+
+/// Wraps an angle to (-pi, pi].
+double wrapAngle(double a);
+
+}  // namespace gg::explore
+
+#endif  // GG_EXPLORE_ROBOT_DRIVER_H_

@@ -1,0 +1,90 @@
+#ifndef GG_PLANNERS_LOCAL_STAGE_H_
+#define GG_PLANNERS_LOCAL_STAGE_H_
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gg/common/exploration_tree.h"
+#include "gg/common/types.h"
+#include "gg/gain/exploration_ranker.h"
+#include "gg/gain/gain_config.h"
+#include "gg/hull/hull_config.h"
+#include "gg/map/occupancy_map.h"
+#include "gg/map/robot_config.h"
+#include "gg/map/state_classifier.h"
+
+namespace gg::planners {
+
+/// Settings of the local stage: ExplorationRRG's parameters (declareParam names) and the gain.
+struct LocalStageConfig {
+  /// Planner parameters, handed to setParams(). The sliding window is the gain's
+  /// (window_half_extent_m x, y); window keys given here must equal it.
+  std::map<std::string, std::string> planner_params;
+  gain::GainConfig gain;
+  hull::HullConfig hull;
+  unsigned seed = 1;  ///< The planner's sampling seed (one stream over the whole exploration).
+  /// Safety limit of one solve() (wall clock). The planner stops on its own node budget and
+  /// saturation rules long before it in practice; hitting it makes a run non-deterministic, so
+  /// LocalPlan reports it.
+  double time_limit_s = 30.0;
+};
+
+/// The outcome of one local planning iteration.
+struct LocalPlan {
+  enum class Status {
+    kViewpoint,     ///< A node with a positive score: drive along `path`.
+    kNoGain,        ///< The graph holds no node with a positive score.
+    kInvalidStart,  ///< The robot's own state is not free in its map.
+  };
+  Status status = Status::kNoGain;
+  std::vector<Vec3> path;  ///< Sensor positions root -> best node (kViewpoint only).
+  bool hit_time_limit = false;
+  double solve_ms = 0.0;  ///< Wall time of solve(), rankings included.
+  /// Sums over every ranking the planner made during solve() (its early stop ranks the graph
+  /// once per new node from min_new_nodes_with_gain on), and their number.
+  gain::RankingTimings rankings;
+  int ranking_calls = 0;
+};
+
+/// DSVP's local stage on graphgain's planner, for a loop that owns the map: ExplorationRRG with
+/// the gain module's ranker over a 3-D state space covering `bounds`, re-rooted at the robot at
+/// every plan() with the previous graph as seeds and the previous V_ch carried over (the
+/// paper's pruning rule, ExplorationRRG::carryOver()). The OMPL objects are hidden so that the
+/// exploration loop compiles without OMPL.
+class LocalStage {
+ public:
+  /// @param[in] map the robot's map; it and the classifier must outlive the stage.
+  /// @param[in] bounds the state space's bounds (the world's, sensor heights included).
+  /// @throws gg::ConfigError on an unknown or malformed planner parameter or an invalid config.
+  LocalStage(const map::OccupancyMap& map, std::shared_ptr<map::StateClassifier> classifier,
+             const Aabb& bounds, const LocalStageConfig& config);
+  ~LocalStage();
+  LocalStage(const LocalStage&) = delete;
+  LocalStage& operator=(const LocalStage&) = delete;
+
+  /// One iteration from the robot's sensor position: carry the previous graph over, solve.
+  LocalPlan plan(const Vec3& sensor_position);
+  /// Adopts a plan's path: DSVP's exploration direction for the next rankings.
+  void adopt(const std::vector<Vec3>& path);
+
+  /// The graph and failure records of the last plan() (V_ch: nodes plus failures; carried
+  /// points have parent -1).
+  const ExplorationTree& tree() const;
+  /// The final ranking of the last plan() (volumetric gains, best node, hull size, timings).
+  const gain::RankingResult& ranking() const;
+  /// The hull of the last ranking in the map frame (add ranker().frameOrigin() for world
+  /// coordinates; empty for Unknown Gain).
+  const hull::LabeledPolygon& hull() const;
+  /// The ranker (its exploration direction is what a shadow ranker should copy).
+  const gain::ExplorationRanker& ranker() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gg::planners
+
+#endif  // GG_PLANNERS_LOCAL_STAGE_H_

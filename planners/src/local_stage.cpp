@@ -1,0 +1,173 @@
+#include "gg/planners/local_stage.h"
+
+#include <chrono>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "gg/common/error.h"
+#include "gg/planners/classifying_motion_validator.h"
+#include "gg/planners/exploration_goal.h"
+#include "gg/planners/exploration_rrg.h"
+#include "gg/planners/gain_ranker.h"
+
+namespace gg::planners {
+
+namespace ob = ompl::base;
+
+namespace {
+
+// The gain module's ranker, summing the timings of every ranking the planner asks for, so that
+// a loop reports what one iteration's gain computation costs (not just the final ranking).
+class AccumulatingRanker : public ViewpointRanker {
+ public:
+  explicit AccumulatingRanker(std::shared_ptr<GainRanker> ranker) : ranker_(std::move(ranker)) {}
+  std::vector<double> scoreNodes(const ExplorationTree& tree) override {
+    std::vector<double> scores = ranker_->scoreNodes(tree);
+    const gain::RankingTimings& t = ranker_->lastResult().timings;
+    sum_.hull_ms += t.hull_ms;
+    sum_.gain_ms += t.gain_ms;
+    sum_.score_ms += t.score_ms;
+    sum_.total_ms += t.total_ms;
+    ++calls_;
+    return scores;
+  }
+  std::optional<HullDownsampling> hullDownsampling() const override {
+    return ranker_->hullDownsampling();
+  }
+  void reset() {
+    sum_ = gain::RankingTimings();
+    calls_ = 0;
+  }
+  const gain::RankingTimings& sum() const { return sum_; }
+  int calls() const { return calls_; }
+  GainRanker& gainRanker() { return *ranker_; }
+
+ private:
+  std::shared_ptr<GainRanker> ranker_;
+  gain::RankingTimings sum_;
+  int calls_ = 0;
+};
+
+}  // namespace
+
+struct LocalStage::Impl {
+  LocalStageConfig config;
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  std::shared_ptr<GainRanker> gain_ranker;
+  std::shared_ptr<AccumulatingRanker> ranker;
+  std::shared_ptr<ExplorationRRG> planner;
+  bool has_graph = false;
+};
+
+LocalStage::LocalStage(const map::OccupancyMap& map,
+                       std::shared_ptr<map::StateClassifier> classifier, const Aabb& bounds,
+                       const LocalStageConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.config = config;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds b(3);
+  for (int a = 0; a < 3; ++a) {
+    b.setLow(a, bounds.min[a]);
+    b.setHigh(a, bounds.max[a]);
+  }
+  space->setBounds(b);
+  s.si = std::make_shared<ob::SpaceInformation>(space);
+  installClassifier(s.si, std::move(classifier));
+  s.si->setup();
+  s.gain_ranker = std::make_shared<GainRanker>(
+      std::make_shared<gain::ExplorationRanker>(map, config.gain, config.hull));
+  s.ranker = std::make_shared<AccumulatingRanker>(s.gain_ranker);
+  s.planner = std::make_shared<ExplorationRRG>(s.si);
+  if (!s.planner->params().setParams(config.planner_params, /*ignoreUnknown=*/false)) {
+    throw ConfigError("planner: unknown or malformed parameter (see the log above)");
+  }
+  // One sliding window for the planner and the gain: a window given to the planner must be
+  // the gain's, and an absent one is the gain's.
+  const double gain_window[2] = {config.gain.window_half_extent_m.x(),
+                                 config.gain.window_half_extent_m.y()};
+  const double planner_window[2] = {s.planner->getWindowHalfX(), s.planner->getWindowHalfY()};
+  const char* const keys[2] = {"window_half_x", "window_half_y"};
+  for (int a = 0; a < 2; ++a) {
+    if (config.planner_params.count(keys[a]) > 0 && planner_window[a] != gain_window[a]) {
+      throw ConfigError(std::string("planner.") + keys[a] + " (" +
+                        std::to_string(planner_window[a]) +
+                        ") differs from the gain's window_half_extent_m: the planner grows its "
+                        "graph in the window the gain counts in");
+    }
+  }
+  s.planner->setWindowHalfX(gain_window[0]);
+  s.planner->setWindowHalfY(gain_window[1]);
+  s.planner->setRanker(s.ranker);
+  s.planner->setSeed(config.seed);
+  s.pdef = std::make_shared<ob::ProblemDefinition>(s.si);
+  s.pdef->setGoal(std::make_shared<ExplorationGoal>(s.si));
+  s.planner->setProblemDefinition(s.pdef);
+}
+
+LocalStage::~LocalStage() = default;
+
+LocalPlan LocalStage::plan(const Vec3& sensor_position) {
+  Impl& s = *impl_;
+  // DSVP's dynamic expansion: the previous graph seeds the new one and its V_ch is carried
+  // over (carryOver() keeps both and drops the rest).
+  if (s.has_graph) s.planner->carryOver();
+  s.pdef->clearStartStates();
+  s.pdef->clearSolutionPaths();
+  ob::ScopedState<> start(s.si->getStateSpace());
+  start = std::vector<double>{sensor_position.x(), sensor_position.y(), sensor_position.z()};
+  s.pdef->addStartState(start);
+  if (!s.planner->isSetup()) s.planner->setup();
+  s.ranker->reset();
+
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const ob::PlannerTerminationCondition ptc =
+      ob::timedPlannerTerminationCondition(s.config.time_limit_s);
+  const ob::PlannerStatus status = s.planner->solve(ptc);
+  LocalPlan out;
+  out.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  // The planner stops on its own rules; the condition only fires when the wall-clock safety
+  // limit ran out first.
+  out.hit_time_limit = ptc.eval();
+  out.rankings = s.ranker->sum();
+  out.ranking_calls = s.ranker->calls();
+  s.has_graph = !s.planner->getExplorationTree().nodes.empty();
+  if (status == ob::PlannerStatus::INVALID_START) {
+    out.status = LocalPlan::Status::kInvalidStart;
+    return out;
+  }
+  const gain::RankingResult& r = s.gain_ranker->lastResult();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || r.best < 0) {
+    out.status = LocalPlan::Status::kNoGain;
+    return out;
+  }
+  out.status = LocalPlan::Status::kViewpoint;
+  if (const auto p = s.pdef->getSolutionPath()) {
+    for (const ob::State* st : p->as<ompl::geometric::PathGeometric>()->getStates()) {
+      const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
+      out.path.emplace_back(v[0], v[1], v[2]);
+    }
+  }
+  return out;
+}
+
+void LocalStage::adopt(const std::vector<Vec3>& path) {
+  impl_->gain_ranker->ranker().setPreviousPath(path);
+}
+
+const ExplorationTree& LocalStage::tree() const { return impl_->planner->getExplorationTree(); }
+
+const gain::RankingResult& LocalStage::ranking() const { return impl_->gain_ranker->lastResult(); }
+
+const hull::LabeledPolygon& LocalStage::hull() const {
+  return impl_->gain_ranker->ranker().lastHull();
+}
+
+const gain::ExplorationRanker& LocalStage::ranker() const { return impl_->gain_ranker->ranker(); }
+
+}  // namespace gg::planners

@@ -1,0 +1,272 @@
+#include "gg/explore/explorer.h"
+
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "explorer_impl.h"
+
+#include "gg/map/robot_footprint.h"
+
+namespace gg::explore {
+
+const char* toString(Stage s) {
+  switch (s) {
+    case Stage::kStartup:
+      return "startup";
+    case Stage::kLocal:
+      return "local";
+    case Stage::kGlobal:
+      return "global";
+  }
+  return "invalid";
+}
+
+const char* toString(Termination t) {
+  switch (t) {
+    case Termination::kNoCandidates:
+      return "no_candidates";
+    case Termination::kReturnedHome:
+      return "returned_home";
+    case Termination::kIterationCap:
+      return "iteration_cap";
+    case Termination::kSimTimeCap:
+      return "sim_time_cap";
+    case Termination::kStalled:
+      return "stalled";
+    case Termination::kInterrupted:
+      return "interrupted";
+  }
+  return "invalid";
+}
+
+const char* toString(Outcome o) {
+  switch (o) {
+    case Outcome::kLocalPlan:
+      return "local_plan";
+    case Outcome::kNoGain:
+      return "no_gain";
+    case Outcome::kInvalidStart:
+      return "invalid_start";
+    case Outcome::kGlobalPlan:
+      return "global_plan";
+    case Outcome::kNoCandidate:
+      return "no_candidate";
+  }
+  return "invalid";
+}
+
+Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
+    : truth(t), config(c), graph(c.loop.merge_distance_m, c.loop.candidate_refresh_m) {
+  config.validate();
+  floor = world::analyzeFloor(truth, config.robot);
+  map = std::make_unique<map::OccupancyMap>(config.map,
+                                            map::chooseFrameOrigin(truth.bounds(), config.map));
+  classifier = std::make_shared<map::StateClassifier>(*map, config.robot);
+  lidar = std::make_unique<sensor::SimulatedLidar>(truth.grid(),
+                                                   sensor::lidarConfigFor(truth, config.sensor));
+  coverage = std::make_unique<CoverageMeter>(truth, floor, config.robot, *map);
+  driver = std::make_unique<RobotDriver>(floor, truth.grid(), config.robot, config.loop);
+  planners::LocalStageConfig local_config;
+  local_config.planner_params = config.planner_params;
+  local_config.gain = config.gain;
+  local_config.hull = config.hull;
+  local_config.seed = config.seed;
+  local_config.time_limit_s = config.loop.planner_time_limit_s;
+  Aabb bounds = truth.bounds();
+  bounds.max.z() += config.robot.sensor_height;
+  local = std::make_unique<planners::LocalStage>(*map, classifier, bounds, local_config);
+  pose.x = truth.start().x;
+  pose.y = truth.start().y;
+  pose.yaw = truth.start().yaw;
+  pose.ground_z = floor.start_ground_z;
+  updateSensor();
+}
+
+void Explorer::Impl::updateSensor() {
+  sensor = map::standingSensorPosition(*map, config.robot, pose.x, pose.y, pose.ground_z);
+}
+
+gain::ExplorationRanker& Explorer::Impl::shadowRanker() {
+  if (!shadow) {
+    gain::GainConfig other = config.gain;
+    other.method = config.gain.method == gain::GainMethod::kGraph ? gain::GainMethod::kUnknown
+                                                                  : gain::GainMethod::kGraph;
+    shadow = std::make_unique<gain::ExplorationRanker>(*map, other, config.hull);
+  }
+  return *shadow;
+}
+
+bool Explorer::Impl::sense(bool force) {
+  using Clock = std::chrono::steady_clock;
+  bool scanned = false;
+  // The octree's inner nodes are refreshed once before the next plan (planningMap()), not
+  // after every scan and step: a whole-tree pass per update dominated the loop's cost.
+  while (force || t >= next_scan_t - 1e-9) {
+    force = false;
+    const auto t0 = Clock::now();
+    lidar->scan(sensor, pose.yaw, scan, t);
+    map->insertScan(scan.points, scan.origin, /*update_inner=*/false);
+    scan_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    next_scan_t += lidar->scanPeriod();
+    scanned = true;
+  }
+  // The robot's wheels and body tell it about the floor it stands on at every step (after the
+  // scan, which must not overwrite what the robot touches).
+  map::insertRobotFootprint(*map, config.robot, sensor, /*update_inner=*/false);
+  coverage->markDrivenOver(sensor);
+  if (t >= next_coverage_t - 1e-9) {
+    sampleCoverage();
+    next_coverage_t += config.loop.coverage_period_s;
+  }
+  return scanned;
+}
+
+bool Explorer::Impl::obstacleAhead() {
+  const std::vector<Vec3> ahead = driver->lookahead(pose.x, pose.y, config.loop.lookahead_m);
+  if (ahead.empty()) return false;
+  map->updateInner();  // FCL prunes its descent on inner nodes
+  Vec3 from = sensor;
+  for (const Vec3& to : ahead) {
+    const map::MotionResult m = classifier->classifyMotion(from, to, pose.yaw);
+    // The robot's own pose is not judged: only what lies ahead of it can be avoided.
+    if (m.state == map::StateClass::kOccupied && m.fraction > 0.0) return true;
+    from = to;
+  }
+  return false;
+}
+
+void Explorer::Impl::sampleCoverage() {
+  const Coverage c = coverage->measure(*map);
+  CoverageSample s;
+  s.t_s = t;
+  s.observed = c.observedFraction();
+  s.floor = c.floorFraction();
+  s.explored_volume_m3 = c.explored_volume_m3;
+  s.distance_m = result.distance_m;
+  result.coverage_samples.push_back(s);
+  result.coverage = c;
+  if (s.observed > best_observed + config.loop.stall_min_gain) {
+    best_observed = s.observed;
+    last_gain_t = t;
+  }
+  if (!result.time_to_95_s && s.observed >= 0.95) result.time_to_95_s = t;
+  if (!result.time_to_99_s && s.observed >= 0.99) result.time_to_99_s = t;
+}
+
+void Explorer::Impl::record(Stage stage) {
+  TrajectorySample s;
+  s.t_s = t;
+  s.sensor = sensor;
+  s.yaw = pose.yaw;
+  s.stage = stage;
+  result.trajectory.push_back(s);
+}
+
+std::optional<Termination> Explorer::Impl::shouldStop(int iterations) const {
+  if (hooks->stop != nullptr && hooks->stop->load()) return Termination::kInterrupted;
+  if (iterations >= config.loop.max_iterations) return Termination::kIterationCap;
+  if (t >= config.loop.max_sim_time_s) return Termination::kSimTimeCap;
+  if (t - last_gain_t >= config.loop.stall_time_s) return Termination::kStalled;
+  return std::nullopt;
+}
+
+void Explorer::Impl::startup() {
+  record(Stage::kStartup);
+  sense(/*force=*/true);
+  if (!config.loop.startup_turn) return;
+  // A full turn in place at the turn-rate limit, scanning at the sensor's rate.
+  const double dt = config.loop.control_dt_s;
+  const double rate = config.loop.max_yaw_rate_dps * 3.14159265358979323846 / 180.0;
+  const int steps = static_cast<int>(std::ceil(2.0 * 3.14159265358979323846 / (rate * dt)));
+  const double step = 2.0 * 3.14159265358979323846 / steps;
+  for (int i = 0; i < steps; ++i) {
+    if (hooks->stop != nullptr && hooks->stop->load()) return;
+    pose.yaw = wrapAngle(pose.yaw + step);
+    t += dt;
+    record(Stage::kStartup);
+    sense(false);
+  }
+}
+
+Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
+  const double dt = config.loop.control_dt_s;
+  const double t_end = t + max_time_s;
+  while (driver->hasPath()) {
+    if (hooks->stop != nullptr && hooks->stop->load()) return Drive::kStopped;
+    if (t >= config.loop.max_sim_time_s) return Drive::kStopped;
+    const Vec2 from(pose.x, pose.y);
+    const StepResult r = driver->step(pose, dt, &result.distance_m);
+    if (r == StepResult::kReached) break;
+    t += dt;
+    if (r == StepResult::kBlocked) {
+      // The ground truth does not allow the step: a collision, reported and never hidden. The
+      // robot stays where it is and the plan is abandoned.
+      const Vec2 dir(std::cos(pose.yaw), std::sin(pose.yaw));
+      result.collisions.push_back(
+          CollisionEvent{t, from, from + dir * config.loop.max_speed_mps * dt});
+      driver->clearPath();
+      record(stage);
+      sense(false);
+      return Drive::kBlocked;
+    }
+    updateSensor();
+    record(stage);
+    if (sense(false) && config.loop.lookahead_m > 0.0 && obstacleAhead()) {
+      ++result.obstacle_stops;
+      return Drive::kObstacle;
+    }
+    if (t >= t_end - 1e-9) return driver->hasPath() ? Drive::kPeriod : Drive::kReached;
+  }
+  return Drive::kReached;
+}
+
+Explorer::Explorer(const world::GroundTruth& truth, const ExploreConfig& config)
+    : impl_(std::make_unique<Impl>(truth, config)) {}
+
+Explorer::~Explorer() = default;
+
+const map::OccupancyMap& Explorer::map() const { return *impl_->map; }
+const world::FloorAnalysis& Explorer::floor() const { return impl_->floor; }
+const GlobalGraph& Explorer::globalGraph() const { return impl_->graph; }
+
+double Explorer::graphReach(double radius) const {
+  const Impl& s = *impl_;
+  const world::DenseGrid& grid = s.truth.grid();
+  // Nodes bucketed by x/y cells of `radius`, each with its ground height.
+  std::unordered_map<std::int64_t, std::vector<Vec3>> buckets;
+  const auto key = [radius](double x, double y) {
+    return (static_cast<std::int64_t>(std::floor(x / radius)) << 32) ^
+           (static_cast<std::int64_t>(std::floor(y / radius)) & 0xffffffff);
+  };
+  for (const Vec3& n : s.graph.nodes()) {
+    buckets[key(n.x(), n.y())].push_back(n - Vec3(0, 0, s.config.robot.sensor_height));
+  }
+  const double step = s.config.robot.max_step + s.map->resolution();
+  std::size_t reached = 0;
+  for (int j = 0; j < s.floor.ny; ++j) {
+    for (int i = 0; i < s.floor.nx; ++i) {
+      const std::size_t c = s.floor.index(i, j);
+      if (!s.floor.reachable[c]) continue;
+      const Vec2 xy = grid.cellCenter(world::Index3(i, j, 0)).head<2>();
+      bool hit = false;
+      for (int dx = -1; dx <= 1 && !hit; ++dx) {
+        for (int dy = -1; dy <= 1 && !hit; ++dy) {
+          const auto it = buckets.find(key(xy.x() + dx * radius, xy.y() + dy * radius));
+          if (it == buckets.end()) continue;
+          for (const Vec3& g : it->second) {
+            if ((g.head<2>() - xy).norm() <= radius &&
+                std::abs(g.z() - s.floor.ground[c]) <= step) {
+              hit = true;
+              break;
+            }
+          }
+        }
+      }
+      reached += hit ? 1 : 0;
+    }
+  }
+  return s.floor.reachable_cells > 0 ? static_cast<double>(reached) / s.floor.reachable_cells : 0.0;
+}
+
+}  // namespace gg::explore

@@ -1,0 +1,72 @@
+#ifndef GG_SRC_EXPLORE_EXPLORER_IMPL_H_
+#define GG_SRC_EXPLORE_EXPLORER_IMPL_H_
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "gg/explore/explorer.h"
+#include "gg/map/state_classifier.h"
+#include "gg/planners/local_stage.h"
+#include "gg/sensor/simulated_lidar.h"
+
+namespace gg::explore {
+
+// The loop's state; explorer.cpp holds sensing and driving, explorer_run.cpp the stages.
+struct Explorer::Impl {
+  Impl(const world::GroundTruth& truth, const ExploreConfig& config);
+
+  enum class Drive { kReached, kPeriod, kObstacle, kBlocked, kStopped };
+
+  void updateSensor();
+  // Footprint knowledge at every call; LiDAR scans due by simulated time (or one now when
+  // forced); a coverage sample when due.
+  // Returns whether a scan was taken.
+  bool sense(bool force);
+  // Whether the path ahead (LoopConfig::lookahead_m) crosses an obstacle in the robot's map.
+  bool obstacleAhead();
+  void sampleCoverage();
+  void record(Stage stage);
+  std::optional<Termination> shouldStop(int iterations) const;
+  void startup();
+  // Drives the driver's path for at most max_time_s of simulated time.
+  Drive drive(Stage stage, double max_time_s);
+  gain::ExplorationRanker& shadowRanker();
+
+  // explorer_run.cpp
+  void localIteration(IterationRecord& rec);
+  std::optional<Termination> globalIteration(IterationRecord& rec);
+  void snapshot(const IterationRecord& rec);
+  void finish(Termination why);
+
+  const world::GroundTruth& truth;
+  ExploreConfig config;
+  world::FloorAnalysis floor;
+  std::unique_ptr<map::OccupancyMap> map;
+  std::shared_ptr<map::StateClassifier> classifier;
+  std::unique_ptr<sensor::SimulatedLidar> lidar;
+  sensor::Scan scan;
+  std::unique_ptr<CoverageMeter> coverage;
+  std::unique_ptr<RobotDriver> driver;
+  std::unique_ptr<planners::LocalStage> local;
+  std::unique_ptr<gain::ExplorationRanker> shadow;
+  GlobalGraph graph;
+  const Hooks* hooks = nullptr;
+
+  RobotPose pose;
+  Vec3 sensor = Vec3::Zero();
+  double t = 0.0;
+  double next_scan_t = 0.0;
+  double next_coverage_t = 0.0;
+  double last_gain_t = 0.0;
+  double best_observed = -1.0;
+  double scan_ms = 0.0;  // since the last iteration
+  int no_gain_windows = 0;
+  int root_node = -1;  // the global node of the last local graph's root
+  std::vector<double> gain_scratch[2];
+  ExploreResult result;
+};
+
+}  // namespace gg::explore
+
+#endif  // GG_SRC_EXPLORE_EXPLORER_IMPL_H_

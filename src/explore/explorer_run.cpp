@@ -1,0 +1,201 @@
+// The exploration loop's stages: the run, a local iteration, a global relocation.
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "explorer_impl.h"
+
+namespace gg::explore {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+void Explorer::Impl::localIteration(IterationRecord& rec) {
+  const auto t_inner = Clock::now();
+  map->updateInner();  // FCL prunes its descent on inner nodes
+  rec.wall.scan_ms += msSince(t_inner);
+  const planners::LocalPlan plan = local->plan(sensor);
+  if (plan.hit_time_limit) ++result.planner_time_limits;
+  rec.hit_time_limit = plan.hit_time_limit;
+  ++result.local_iterations;
+  const ExplorationTree& tree = local->tree();
+  const gain::RankingResult& ranking = local->ranking();
+  rec.nodes = tree.nodes.size();
+  rec.edges = tree.edges.size();
+  for (const ExpansionFailure& f : tree.failures) {
+    ++rec.failures[static_cast<int>(f.label)];
+    if (f.parent < 0) ++rec.carried_vch;
+  }
+  rec.wall.tree_ms = std::max(0.0, plan.solve_ms - plan.rankings.total_ms);
+  rec.wall.hull_ms = plan.rankings.hull_ms;
+  rec.wall.gain_ms = plan.rankings.gain_ms + plan.rankings.score_ms;
+  // A ranking that belongs to this tree (an invalid start leaves none).
+  const bool ranked = !tree.nodes.empty() && ranking.volumetric_gain.size() == tree.nodes.size();
+  if (ranked) rec.wall.final_gain_ms = ranking.timings.hull_ms + ranking.timings.gain_ms;
+
+  const auto t0 = Clock::now();
+  if (!tree.nodes.empty()) {
+    const std::vector<int> ids = graph.merge(tree);
+    root_node = ids[tree.root];
+    if (ranked) graph.refreshCandidates(tree, ids, ranking.volumetric_gain, rec.iteration);
+  }
+  if (plan.status == planners::LocalPlan::Status::kViewpoint) {
+    rec.outcome = Outcome::kLocalPlan;
+    rec.best_node = ranking.best;
+    rec.best_gain_m3 = ranking.volumetric_gain[ranking.best];
+    rec.best_score = ranking.best_score;
+    driver->setPath(plan.path);
+    local->adopt(plan.path);
+  } else {
+    rec.outcome = plan.status == planners::LocalPlan::Status::kInvalidStart ? Outcome::kInvalidStart
+                                                                            : Outcome::kNoGain;
+  }
+  rec.wall.selection_ms = msSince(t0);
+
+  // The other gain on the same tree: timed (shadow gain) and/or kept for a snapshot.
+  const bool want_snapshot = hooks->wants_snapshot && hooks->wants_snapshot(rec.iteration);
+  gain_scratch[0].clear();
+  gain_scratch[1].clear();
+  if (ranked && (config.shadow_gain || want_snapshot)) {
+    gain::ExplorationRanker& other = shadowRanker();
+    const auto& direction = local->ranker().explorationDirection();
+    if (direction) {
+      other.setExplorationDirection(*direction);
+    } else {
+      other.clearExplorationDirection();
+    }
+    const gain::RankingResult r = other.rank(tree);
+    if (config.shadow_gain) rec.wall.shadow_gain_ms = r.timings.hull_ms + r.timings.gain_ms;
+    const bool graph_decides = config.gain.method == gain::GainMethod::kGraph;
+    gain_scratch[graph_decides ? 0 : 1] = ranking.volumetric_gain;
+    gain_scratch[graph_decides ? 1 : 0] = r.volumetric_gain;
+  }
+  if (want_snapshot && ranked && hooks->snapshot) snapshot(rec);
+}
+
+void Explorer::Impl::snapshot(const IterationRecord& rec) {
+  const Vec3 half = config.gain.window_half_extent_m;
+  const SnapshotView view{rec,
+                          sensor,
+                          pose.yaw,
+                          local->tree(),
+                          local->ranking(),
+                          local->hull(),
+                          local->ranker().frameOrigin(),
+                          gain_scratch[0],
+                          gain_scratch[1],
+                          Aabb{sensor - half, sensor + half},
+                          *map};
+  hooks->snapshot(view);
+}
+
+std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec) {
+  const auto t0 = Clock::now();
+  // The local stage has just looked around the robot and found nothing worth driving to.
+  graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
+  const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
+  auto relocation = from >= 0 ? graph.relocation(from, config.loop.clean_radius_m) : std::nullopt;
+  rec.wall.global_ms = msSince(t0);
+  rec.nodes = graph.nodes().size();
+  rec.edges = graph.edgeCount();
+  if (!relocation) {
+    rec.outcome = Outcome::kNoCandidate;
+    if (!config.loop.return_home || from < 0) return Termination::kNoCandidates;
+    // The first global node is the start's root.
+    const std::vector<int> home = graph.shortestPath(from, 0);
+    std::vector<Vec3> waypoints;
+    for (int n : home) waypoints.push_back(graph.nodes()[n]);
+    driver->setPath(waypoints);
+    const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+    return d == Drive::kStopped ? std::nullopt : std::optional(Termination::kReturnedHome);
+  }
+  ++result.global_relocations;
+  const Candidate target = relocation->first;
+  rec.outcome = Outcome::kGlobalPlan;
+  rec.best_node = target.node;
+  rec.best_gain_m3 = target.gain_m3;
+  std::vector<Vec3> waypoints;
+  for (int n : relocation->second) waypoints.push_back(graph.nodes()[n]);
+  driver->setPath(waypoints);
+  local->adopt(waypoints);
+  const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+  if (d == Drive::kObstacle) {
+    // The global graph's edges were valid in the map of their time; the ones ahead that the
+    // map now shows blocked are removed, so the next relocation routes around them.
+    const std::vector<int>& path = relocation->second;
+    map->updateInner();
+    for (std::size_t i = std::max<std::size_t>(driver->nextIndex(), 1); i < path.size(); ++i) {
+      const Vec3& a = graph.nodes()[path[i - 1]];
+      const Vec3& b = graph.nodes()[path[i]];
+      if (classifier->classifyMotion(a, b).state == map::StateClass::kOccupied) {
+        graph.removeEdge(path[i - 1], path[i]);
+      }
+    }
+    driver->clearPath();
+  }
+  // A target the robot could not reach is given up, so it is not chosen again.
+  if (d == Drive::kBlocked) graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
+  return std::nullopt;
+}
+
+void Explorer::Impl::finish(Termination why) {
+  if (result.coverage_samples.empty() || result.coverage_samples.back().t_s < t) sampleCoverage();
+  result.termination = why;
+  result.completed = why != Termination::kInterrupted;
+  result.sim_time_s = t;
+}
+
+ExploreResult Explorer::run(const Hooks& hooks) {
+  Impl& s = *impl_;
+  const auto wall0 = Clock::now();
+  s.hooks = &hooks;
+  s.startup();
+  Stage stage = Stage::kLocal;
+  int iterations = 0;
+  std::optional<Termination> end;
+  while (!(end = s.shouldStop(iterations))) {
+    IterationRecord rec;
+    rec.iteration = iterations++;
+    rec.t_s = s.t;
+    rec.stage = stage;
+    rec.wall.scan_ms = s.scan_ms;
+    s.scan_ms = 0.0;
+    bool drive_local = false;
+    if (stage == Stage::kLocal) {
+      s.localIteration(rec);
+      if (rec.outcome == Outcome::kLocalPlan) {
+        s.no_gain_windows = 0;
+        drive_local = true;
+      } else if (++s.no_gain_windows >= s.config.loop.no_gain_windows) {
+        stage = Stage::kGlobal;
+      }
+      s.result.iterations.push_back(rec);
+    } else {
+      s.result.iterations.push_back(rec);
+      end = s.globalIteration(s.result.iterations.back());
+      stage = Stage::kLocal;
+      s.no_gain_windows = 0;
+    }
+    if (hooks.progress) {
+      const double observed =
+          s.result.coverage_samples.empty() ? 0.0 : s.result.coverage_samples.back().observed;
+      hooks.progress(Progress{s.t, observed, rec.iteration, rec.stage});
+    }
+    if (end) break;
+    if (drive_local &&
+        s.drive(Stage::kLocal, s.config.loop.replan_period_s) != Impl::Drive::kPeriod) {
+      s.driver->clearPath();
+    }
+  }
+  s.finish(*end);
+  s.map->updateInner();
+  s.result.graph_reach = graphReach();
+  s.result.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return s.result;
+}
+
+}  // namespace gg::explore

@@ -1,0 +1,96 @@
+#include "gg/explore/robot_driver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gg::explore {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+}  // namespace
+
+double wrapAngle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+RobotDriver::RobotDriver(const world::FloorAnalysis& floor, const world::DenseGrid& grid,
+                         const map::RobotConfig& robot, const LoopConfig& loop)
+    : floor_(floor), grid_(grid), robot_(robot), loop_(loop) {}
+
+void RobotDriver::setPath(const std::vector<Vec3>& waypoints) {
+  path_ = waypoints;
+  next_ = 0;
+}
+
+std::vector<Vec3> RobotDriver::lookahead(double x, double y, double distance) const {
+  std::vector<Vec3> out;
+  Vec2 at(x, y);
+  double covered = 0.0;
+  for (std::size_t i = next_; i < path_.size() && covered < distance; ++i) {
+    covered += (path_[i].head<2>() - at).norm();
+    at = path_[i].head<2>();
+    out.push_back(path_[i]);
+  }
+  return out;
+}
+
+double RobotDriver::reachableGround(double x, double y) const {
+  const double z = grid_.bounds().min.z() + 0.5 * grid_.resolution();
+  const auto l = grid_.localIndex(Vec3(x, y, z));
+  if (!l) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t c = floor_.index(l->x(), l->y());
+  if (!floor_.reachable[c]) return std::numeric_limits<double>::quiet_NaN();
+  return floor_.ground[c];
+}
+
+void RobotDriver::turn(RobotPose& pose, double dt, double target_yaw) const {
+  const double max_turn = loop_.max_yaw_rate_dps * kDegToRad * dt;
+  const double error = wrapAngle(target_yaw - pose.yaw);
+  pose.yaw = wrapAngle(pose.yaw + std::clamp(error, -max_turn, max_turn));
+}
+
+StepResult RobotDriver::step(RobotPose& pose, double dt, double* distance) {
+  // Waypoints the robot already stands on are skipped (the path starts at the robot).
+  const Vec2 here(pose.x, pose.y);
+  while (next_ < path_.size() &&
+         (path_[next_].head<2>() - here).norm() <= loop_.waypoint_tolerance_m) {
+    ++next_;
+  }
+  if (next_ >= path_.size()) return StepResult::kReached;
+  const Vec2 target = path_[next_].head<2>();
+  const Vec2 to = target - here;
+  const double heading = std::atan2(to.y(), to.x());
+  const double max_turn = loop_.max_yaw_rate_dps * kDegToRad * dt;
+  const double error = wrapAngle(heading - pose.yaw);
+  const double yaw = wrapAngle(pose.yaw + std::clamp(error, -max_turn, max_turn));
+  const double remaining_error = wrapAngle(heading - yaw);
+  double advance = 0.0;
+  if (std::abs(remaining_error) <= loop_.turn_in_place_deg * kDegToRad) {
+    advance = std::min(to.norm(), loop_.max_speed_mps * dt * std::cos(remaining_error));
+  }
+  if (advance <= 0.0) {
+    pose.yaw = yaw;
+    return StepResult::kMoved;
+  }
+  // Move along the new heading; the last bit lands on the waypoint itself.
+  Vec2 next = here + advance * Vec2(std::cos(yaw), std::sin(yaw));
+  if (advance >= to.norm() - 1e-9) next = target;
+  const double ground = reachableGround(next.x(), next.y());
+  const double tolerance = 0.5 * grid_.resolution();
+  if (!std::isfinite(ground) || std::abs(ground - pose.ground_z) > robot_.max_step + tolerance) {
+    pose.yaw = yaw;
+    return StepResult::kBlocked;
+  }
+  *distance += (next - here).norm();
+  pose.x = next.x();
+  pose.y = next.y();
+  pose.yaw = yaw;
+  pose.ground_z = ground;
+  return StepResult::kMoved;
+}
+
+}  // namespace gg::explore

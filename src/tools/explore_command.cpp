@@ -1,0 +1,221 @@
+// `graphgain explore`: one exploration run of a world, with its metrics, data and pictures.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "commands.h"
+#include "explore_output.h"
+#include <ompl/util/Console.h>
+#include <unistd.h>
+
+#include "gg/common/error.h"
+#include "gg/config/explore_loader.h"
+#include "gg/explore/explorer.h"
+#include "gg/gain/gain_config.h"
+
+namespace gg::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+
+void onSignal(int sig) {
+  g_signal = sig;
+  g_stop = true;
+}
+
+// Iterations that get a snapshot: "3,10,42" or "every:N" (0, N, 2N, ...); empty: none.
+struct SnapshotPlan {
+  std::set<int> list;
+  int every = 0;
+  bool wants(int i) const { return every > 0 ? i % every == 0 : list.count(i) > 0; }
+};
+
+SnapshotPlan parseSnapshots(const std::string& text) {
+  SnapshotPlan plan;
+  if (text.empty()) return plan;
+  const auto number = [&text](const std::string& s) {
+    std::size_t used = 0;
+    int v = -1;
+    try {
+      v = std::stoi(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || v < 0) {
+      throw ConfigError("--snapshots '" + text +
+                        "': expected a comma-separated list of iterations or every:N (N > 0)");
+    }
+    return v;
+  };
+  if (text.rfind("every:", 0) == 0) {
+    plan.every = number(text.substr(6));
+    if (plan.every == 0) number("-");
+    return plan;
+  }
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) plan.list.insert(number(item));
+  return plan;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// The plotting script: $GG_PLOT_SCRIPT, the source tree's, or the installed one.
+std::string plotScript() {
+  if (const char* env = std::getenv("GG_PLOT_SCRIPT")) return env;
+  for (const char* p :
+       {GG_SOURCE_SCRIPTS_DIR "/plot_exploration", GG_INSTALL_SCRIPTS_DIR "/plot_exploration"}) {
+    if (fs::exists(p)) return p;
+  }
+  return "";
+}
+
+// Runs the plotting script on the output folder; a missing plotting stack is reported, never
+// fatal: the run's data are complete without pictures.
+void drawPictures(const std::string& out) {
+  const std::string script = plotScript();
+  const char* python = "/usr/bin/python3";
+  if (script.empty() || !fs::exists(python)) {
+    std::fprintf(stderr,
+                 "graphgain explore: pictures skipped: %s not found (install python3-matplotlib "
+                 "with scripts/setup; the data in %s are complete)\n",
+                 script.empty() ? "scripts/plot_exploration" : python, out.c_str());
+    return;
+  }
+  const std::string cmd = std::string(python) + " '" + script + "' '" + out + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::fprintf(stderr,
+                 "graphgain explore: pictures incomplete (plot_exploration exit status %d); the "
+                 "data in %s are complete\n",
+                 rc, out.c_str());
+  }
+}
+
+}  // namespace
+
+Command addExploreCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "explore",
+      "Explore a world with the simulated robot: local stage (ExplorationRRG + hull + gain), "
+      "global relocation, LiDAR; writes metrics.json, CSV data, map.bt and pictures");
+  struct Options {
+    std::string config, gain, out = "out/explore", snapshots;
+    unsigned seed = 1;
+    bool seed_given = false, shadow = false, no_pictures = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--config", o->config, "Exploration YAML (configs/explore/)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--gain", o->gain, "Deciding gain: graph | unknown (overrides the file)")
+      ->check(CLI::IsMember({"graph", "unknown"}));
+  cmd->add_option("--seed", o->seed, "Planner seed (overrides the file)");
+  cmd->add_option("--out", o->out, "Output folder (created if missing)");
+  cmd->add_flag("--shadow-gain", o->shadow,
+                "Also evaluate the other gain on every tree (timed, not deciding)");
+  cmd->add_option("--snapshots", o->snapshots,
+                  "Iterations to snapshot for the Fig. 7 pictures: a list (3,10,42) or every:N");
+  cmd->add_flag("--no-pictures", o->no_pictures, "Do not run scripts/plot_exploration");
+  return [cmd, o]() {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const SnapshotPlan snapshots = parseSnapshots(o->snapshots);
+    config::ExploreFile file = config::loadExploreFile(o->config);
+    explore::ExploreConfig& c = file.config;
+    if (!o->gain.empty()) c.gain.method = gain::parseGainMethod(o->gain);
+    if (cmd->count("--seed") > 0) c.seed = o->seed;
+    if (o->shadow) c.shadow_gain = true;
+    const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);
+    explore::Explorer explorer(truth, c);  // validates the start in the ground truth
+
+    fs::create_directories(o->out);
+    const fs::path out(o->out);
+    // A stale metrics.json would make an unfinished run look complete.
+    std::error_code ec;
+    fs::remove(out / "metrics.json", ec);
+    fs::create_directories(out / "top");
+    writeFileAtomic((out / "top" / "raster.json").string(), rasterJson(truth));
+    io::writePng((out / "top" / "truth.png").string(), truthRaster(truth, explorer.floor()));
+
+    const std::string method = gain::toString(c.gain.method);
+    const bool tty = isatty(fileno(stderr)) != 0;
+    explore::ExploreHooks hooks;
+    hooks.stop = &g_stop;
+    hooks.progress = [tty](const explore::Progress& p) {
+      if (tty) {
+        std::fprintf(stderr, "\r  sim %7.1f s | observed %5.1f %% | iteration %5d | %-7s", p.t_s,
+                     100.0 * p.observed, p.iteration, explore::toString(p.stage));
+      } else if (p.iteration % 50 == 0) {
+        std::fprintf(stderr, "graphgain explore: sim %.1f s, observed %.1f %%, iteration %d, %s\n",
+                     p.t_s, 100.0 * p.observed, p.iteration, explore::toString(p.stage));
+      }
+    };
+    hooks.wants_snapshot = [snapshots](int i) { return snapshots.wants(i); };
+    hooks.snapshot = [&](const explore::SnapshotView& v) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "iter_%05d", v.record.iteration);
+      writeSnapshot((out / "snapshots" / name).string(), v, truth, explorer.floor(), c.robot,
+                    method);
+    };
+    g_stop = false;
+    g_signal = 0;
+    auto old_int = std::signal(SIGINT, onSignal);
+    auto old_term = std::signal(SIGTERM, onSignal);
+    const explore::ExploreResult r = explorer.run(hooks);
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    if (tty) std::fprintf(stderr, "\n");
+
+    RunInfo info;
+    info.method = method;
+    info.world = truth.name();
+    info.config_file = o->config;
+    info.seed = c.seed;
+    info.shadow_gain = c.shadow_gain;
+    info.config_hash = fnv1a(method + "|" + std::to_string(c.seed), fnv1a(readFile(o->config)));
+    writeFileAtomic((out / "coverage.csv").string(), coverageCsv(r));
+    writeFileAtomic((out / "trajectory.csv").string(), trajectoryCsv(r));
+    writeFileAtomic((out / "iterations.csv").string(), iterationsCsv(r));
+    writeFileAtomic((out / "phase_times.csv").string(), phaseTimesCsv(r));
+    explorer.map().writeBinary((out / "map.bt").string());
+    io::writePng((out / "top" / "map.png").string(),
+                 mapRaster(truth, explorer.floor(), explorer.map(), c.robot));
+    // metrics.json last: its presence says every other file is complete.
+    writeFileAtomic((out / "metrics.json").string(), metricsJson(r, info, c));
+    if (!o->no_pictures) drawPictures(out.string());
+
+    std::printf("world:        %s (%s), method %s, seed %u\n", truth.name().c_str(),
+                file.world.c_str(), method.c_str(), c.seed);
+    std::printf("ended:        %s after %.1f s simulated (%zu iterations, %d relocations)\n",
+                explore::toString(r.termination), r.sim_time_s, r.iterations.size(),
+                r.global_relocations);
+    std::printf("coverage:     observed %.2f %%, floor %.2f %%, graph reach %.2f %%, %.1f m^3\n",
+                100.0 * r.coverage.observedFraction(), 100.0 * r.coverage.floorFraction(),
+                100.0 * r.graph_reach, r.coverage.explored_volume_m3);
+    std::printf("robot:        %.1f m driven, %zu collisions\n", r.distance_m, r.collisions.size());
+    std::printf("wall:         %.1f s (%.1fx real time)\n", r.wall_s,
+                r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0.0);
+    std::printf("wrote:        %s\n", out.string().c_str());
+    if (!r.completed) {
+      std::fprintf(stderr, "graphgain explore: interrupted; partial results in %s\n",
+                   out.string().c_str());
+      return 128 + (g_signal.load() != 0 ? g_signal.load() : SIGINT);
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace gg::tools

@@ -1,0 +1,113 @@
+// The exploration loop end to end on a small world at an odd floor height: it completes, covers
+// the world without collisions, is deterministic, and stops when asked.
+#include <atomic>
+
+#include <gtest/gtest.h>
+
+#include "gg/common/error.h"
+#include "gg/config/explore_loader.h"
+#include "gg/explore/explorer.h"
+
+namespace gg::explore {
+namespace {
+
+const std::string kRun = std::string(GG_TESTS_DATA_DIR) + "/explore_two_rooms_run.yaml";
+
+struct Loaded {
+  world::GroundTruth truth;
+  ExploreConfig config;
+};
+
+Loaded load(gain::GainMethod method) {
+  const config::ExploreFile file = config::loadExploreFile(kRun);
+  Loaded l{config::loadWorld(file.world, file.overrides), file.config};
+  l.config.gain.method = method;
+  return l;
+}
+
+class ExplorerMethods : public ::testing::TestWithParam<gain::GainMethod> {};
+
+TEST_P(ExplorerMethods, ExploresTheTwoRoomsCompletelyWithoutCollisions) {
+  const Loaded l = load(GetParam());
+  Explorer explorer(l.truth, l.config);
+  const ExploreResult r = explorer.run();
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.termination, Termination::kNoCandidates);
+  EXPECT_GE(r.coverage.observedFraction(), 0.99);
+  EXPECT_GE(r.graph_reach, 0.9);
+  EXPECT_TRUE(r.collisions.empty());
+  // The second room is seen only by driving through the door (x = 6).
+  double max_x = 0.0;
+  for (const TrajectorySample& s : r.trajectory) max_x = std::max(max_x, s.sensor.x());
+  EXPECT_GT(max_x, 5.0);
+  // The robot stands on the floor at 1.37 m: its sensor is one map voxel's quantisation above
+  // floor + 0.75 at most.
+  for (const TrajectorySample& s : r.trajectory) {
+    ASSERT_GE(s.sensor.z(), 1.37 + 0.75 - 1e-9);
+    ASSERT_LE(s.sensor.z(), 1.37 + 0.75 + 0.3 + 1e-9);
+  }
+  ASSERT_FALSE(r.coverage_samples.empty());
+  EXPECT_TRUE(r.time_to_95_s.has_value());
+  EXPECT_LE(*r.time_to_95_s, r.sim_time_s);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothGains, ExplorerMethods,
+                         ::testing::Values(gain::GainMethod::kGraph, gain::GainMethod::kUnknown));
+
+TEST(Explorer, SameConfigAndSeedGiveTheSameRun) {
+  const Loaded l = load(gain::GainMethod::kGraph);
+  ExploreResult r[2];
+  for (ExploreResult& x : r) {
+    Explorer explorer(l.truth, l.config);
+    x = explorer.run();
+  }
+  ASSERT_EQ(r[0].iterations.size(), r[1].iterations.size());
+  for (std::size_t i = 0; i < r[0].iterations.size(); ++i) {
+    const IterationRecord& a = r[0].iterations[i];
+    const IterationRecord& b = r[1].iterations[i];
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.edges, b.edges);
+    EXPECT_EQ(a.best_node, b.best_node);
+    EXPECT_EQ(a.best_score, b.best_score);
+    EXPECT_EQ(a.outcome, b.outcome);
+  }
+  ASSERT_EQ(r[0].trajectory.size(), r[1].trajectory.size());
+  for (std::size_t i = 0; i < r[0].trajectory.size(); ++i) {
+    ASSERT_EQ(r[0].trajectory[i].sensor, r[1].trajectory[i].sensor);
+  }
+  EXPECT_EQ(r[0].distance_m, r[1].distance_m);
+  EXPECT_EQ(r[0].coverage.observed_m2, r[1].coverage.observed_m2);
+}
+
+TEST(Explorer, StopsCleanlyWhenAsked) {
+  const Loaded l = load(gain::GainMethod::kGraph);
+  Explorer explorer(l.truth, l.config);
+  std::atomic<bool> stop{false};
+  ExploreHooks hooks;
+  hooks.stop = &stop;
+  int calls = 0;
+  hooks.progress = [&](const Progress&) {
+    if (++calls == 2) stop = true;
+  };
+  const ExploreResult r = explorer.run(hooks);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.termination, Termination::kInterrupted);
+  EXPECT_LE(r.iterations.size(), 3u);
+  EXPECT_FALSE(r.coverage_samples.empty());
+}
+
+TEST(Explorer, RejectsAStartOutsideTheWorldAndBadLoopSettings) {
+  Loaded l = load(gain::GainMethod::kGraph);
+  world::GroundTruth outside("far", l.truth.grid(), Pose2{40.0, 2.0, 0.0}, std::nullopt);
+  EXPECT_THROW(Explorer(outside, l.config), ConfigError);
+  l.config.loop.max_speed_mps = -1.0;
+  try {
+    Explorer e(l.truth, l.config);
+    FAIL() << "a negative speed was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_speed_mps"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gg::explore

@@ -1,0 +1,131 @@
+// The exploration loop's parts on hand-checked cases: the robot's motion limits and its
+// ground-truth check, and the global graph's merge, A* and relocation candidates.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gg/config/world_loader.h"
+#include "gg/explore/global_graph.h"
+#include "gg/explore/robot_driver.h"
+#include "gg/world/reachability.h"
+
+namespace gg::explore {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+class RobotDriverTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    truth_ = config::loadWorld(std::string(GG_CONFIGS_DIR) + "/worlds/unit/box_room.yaml");
+    robot_.unobserved_floor = map::RobotConfig::UnobservedFloor::kAssumeLevel;
+    floor_ = world::analyzeFloor(truth_, robot_);
+  }
+  world::GroundTruth truth_;
+  map::RobotConfig robot_;
+  world::FloorAnalysis floor_;
+  LoopConfig loop_;
+};
+
+TEST_F(RobotDriverTest, DrivesAtTopSpeedAndStopsOnTheWaypoint) {
+  RobotDriver driver(floor_, truth_.grid(), robot_, loop_);
+  RobotPose pose{5.0, 5.0, 0.0, 0.0};
+  driver.setPath({Vec3(5.0, 5.0, 0.75), Vec3(8.0, 5.0, 0.75)});
+  double distance = 0.0;
+  int steps = 0;
+  while (driver.step(pose, loop_.control_dt_s, &distance) == StepResult::kMoved) ++steps;
+  // 3 m at 2 m/s in 0.05 s steps: 0.1 m per step, 30 steps, ending exactly on the waypoint.
+  EXPECT_EQ(steps, 30);
+  EXPECT_NEAR(distance, 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(pose.x, 8.0);
+  EXPECT_DOUBLE_EQ(pose.y, 5.0);
+}
+
+TEST_F(RobotDriverTest, TurnsInPlaceAtTheTurnRateLimitBeforeDriving) {
+  RobotDriver driver(floor_, truth_.grid(), robot_, loop_);
+  RobotPose pose{5.0, 5.0, 0.0, 0.0};
+  driver.setPath({Vec3(5.0, 8.0, 0.75)});  // straight north: a 90 degree turn first
+  double distance = 0.0;
+  int turning = 0;
+  while (distance == 0.0) {
+    ASSERT_EQ(driver.step(pose, loop_.control_dt_s, &distance), StepResult::kMoved);
+    if (distance == 0.0) ++turning;
+  }
+  // 90 deg/s, 4.5 deg per step: the error falls to the 20 degree limit after 16 steps (72 deg);
+  // the 16th step's turn brings it to 18 deg, so the robot advances from that step on.
+  EXPECT_EQ(turning, 15);
+  EXPECT_NEAR(pose.yaw, 16 * 4.5 * kPi / 180.0, 1e-9);
+}
+
+TEST_F(RobotDriverTest, ABlockedStepIsNotTakenAndIsReported) {
+  RobotDriver driver(floor_, truth_.grid(), robot_, loop_);
+  // The wall's inner face is x = 10; the robot's centre cannot come closer than 0.3 m.
+  RobotPose pose{9.5, 5.0, 0.0, 0.0};
+  driver.setPath({Vec3(11.0, 5.0, 0.75)});
+  double distance = 0.0;
+  StepResult r = StepResult::kMoved;
+  while (r == StepResult::kMoved) r = driver.step(pose, loop_.control_dt_s, &distance);
+  EXPECT_EQ(r, StepResult::kBlocked);
+  EXPECT_LE(pose.x, 9.7 + 1e-9);
+  EXPECT_TRUE(std::isfinite(driver.reachableGround(pose.x, pose.y)));
+  EXPECT_FALSE(std::isfinite(driver.reachableGround(9.95, 5.0)));
+}
+
+TEST(WrapAngle, StaysInMinusPiToPi) {
+  EXPECT_NEAR(wrapAngle(3.0 * kPi), kPi, 1e-12);
+  EXPECT_NEAR(wrapAngle(-kPi / 2 - 2 * kPi), -kPi / 2, 1e-12);
+  EXPECT_NEAR(wrapAngle(0.25), 0.25, 1e-15);
+}
+
+ExplorationTree chain(const std::vector<Vec3>& points) {
+  ExplorationTree t;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    TreeNode n;
+    n.position = points[i];
+    n.parent = static_cast<int>(i) - 1;
+    t.nodes.push_back(n);
+  }
+  return t;
+}
+
+TEST(GlobalGraph, MergesRepeatedNodesAndKeepsEdgesOnce) {
+  GlobalGraph g(0.05, 1.0);
+  const ExplorationTree a = chain({Vec3(0, 0, 0.75), Vec3(1, 0, 0.75), Vec3(2, 0, 0.75)});
+  // The next window re-inserts two seeds (one 1 cm off) and adds a node.
+  ExplorationTree b = chain({Vec3(2.01, 0, 0.75), Vec3(1, 0, 0.75), Vec3(1, 1, 0.75)});
+  g.merge(a);
+  const std::vector<int> ids = g.merge(b);
+  EXPECT_EQ(g.nodes().size(), 4u);
+  EXPECT_EQ(ids, (std::vector<int>{2, 1, 3}));
+  EXPECT_EQ(g.edgeCount(), 3u);  // 0-1, 1-2 (twice given), 1-3
+  EXPECT_EQ(g.shortestPath(0, 3), (std::vector<int>{0, 1, 3}));
+  EXPECT_EQ(g.nearest(Vec3(1.9, 0.1, 0.75)), 2);
+  EXPECT_TRUE(g.removeEdge(1, 3));
+  EXPECT_TRUE(g.shortestPath(0, 3).empty());
+}
+
+TEST(GlobalGraph, CandidatesAreRefreshedByNewGraphsAndTakenMostRecentFirst) {
+  GlobalGraph g(0.05, 1.0);
+  const ExplorationTree a =
+      chain({Vec3(0, 0, 0.75), Vec3(1, 0, 0.75), Vec3(2, 0, 0.75), Vec3(6, 0, 0.75)});
+  ExplorationTree a2 = a;
+  a2.nodes[3].parent = 2;
+  const std::vector<int> ids = g.merge(a2);
+  g.refreshCandidates(a2, ids, {0.0, 0.0, 5.0, 2.0}, /*iteration=*/0);
+  ASSERT_EQ(g.candidates().size(), 2u);
+  // A later graph around x = 2 rescored its surroundings and found nothing there.
+  const ExplorationTree b = chain({Vec3(2, 0, 0.75), Vec3(2.5, 0.5, 0.75)});
+  g.refreshCandidates(b, g.merge(b), {0.0, 0.0}, /*iteration=*/1);
+  ASSERT_EQ(g.candidates().size(), 1u);
+  EXPECT_EQ(g.candidates()[0].node, 3);
+  const auto r = g.relocation(/*from=*/0, /*min_distance=*/3.0);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->first.node, 3);
+  EXPECT_EQ(r->second, (std::vector<int>{0, 1, 2, 3}));
+  // Candidates near the robot are not relocation targets; dropping them leaves none.
+  EXPECT_FALSE(g.relocation(/*from=*/3, /*min_distance=*/3.0).has_value());
+  EXPECT_TRUE(g.candidates().empty());
+}
+
+}  // namespace
+}  // namespace gg::explore

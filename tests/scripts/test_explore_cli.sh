@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# `graphgain explore` end to end: outputs, byte-identical determinism, SIGINT, bad input.
+# Usage: test_explore_cli.sh GRAPHGAIN SOURCE_DIR OUT_DIR
+set -uo pipefail
+gg="$1"; src="$2"; out="$3"
+data="$src/tests/data"
+rm -rf "$out"; mkdir -p "$out"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# 1. A short exploration, twice with the same config and seed.
+for run in a b; do
+  "$gg" explore --config "$data/explore_two_rooms_run.yaml" --out "$out/$run" --seed 3 \
+    --snapshots 0,2 --no-pictures >"$out/$run.log" 2>&1 || fail "run $run exited $?: $(cat "$out/$run.log")"
+done
+for f in metrics.json coverage.csv trajectory.csv iterations.csv phase_times.csv map.bt \
+         top/raster.json top/truth.png top/map.png snapshots/iter_00000/nodes.csv \
+         snapshots/iter_00002/hull.csv snapshots/iter_00002/map.png; do
+  [ -s "$out/a/$f" ] || fail "missing $f"
+done
+ls "$out/a" | grep -q '\.tmp$' && fail "a temporary file was left behind"
+/usr/bin/python3 - "$out/a/metrics.json" <<'PY' || fail "metrics.json content"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["completed"] is True and m["termination_reason"] == "no_candidates", m
+assert m["observed_coverage"] >= 0.99 and m["collisions"] == 0, m
+assert m["seed"] == 3 and m["method"] == "graph" and m["world"] == "explore_two_rooms", m
+for k in ("sim_time_s", "distance_m", "floor_coverage", "graph_reach", "explored_volume_m3",
+          "time_to_95_s", "time_to_99_s", "iterations", "config_hash"):
+    assert k in m, k
+assert m["wall"]["sim_speed"] > 0, m["wall"]
+PY
+strip_wall() { /usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); m.pop("wall"); print(json.dumps(m, sort_keys=True))' "$1"; }
+[ "$(strip_wall "$out/a/metrics.json")" = "$(strip_wall "$out/b/metrics.json")" ] || fail "metrics.json differs outside wall"
+cmp -s <(sed '/"wall"/,$d' "$out/a/metrics.json") <(sed '/"wall"/,$d' "$out/b/metrics.json") || fail "metrics.json bytes differ before wall"
+for f in trajectory.csv iterations.csv coverage.csv snapshots/iter_00002/nodes.csv; do
+  cmp -s "$out/a/$f" "$out/b/$f" || fail "$f differs between two runs of one seed"
+done
+
+# 2. SIGINT stops cleanly and writes partial results marked as such.
+"$gg" explore --config "$src/configs/explore/railing_room.yaml" --out "$out/int" --no-pictures \
+  >"$out/int.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do [ -s "$out/int/top/truth.png" ] && break; sleep 0.1; done
+sleep 2
+kill -INT "$pid"
+wait "$pid"; rc=$?
+[ "$rc" -eq 130 ] || fail "SIGINT exit status $rc, expected 130: $(cat "$out/int.log")"
+grep -q '"completed": false' "$out/int/metrics.json" || fail "interrupted run not marked incomplete"
+grep -q '"termination_reason": "interrupted"' "$out/int/metrics.json" || fail "no interrupted reason"
+[ -s "$out/int/trajectory.csv" ] || fail "interrupted run lost its trajectory"
+
+# 3. Bad input: a clear message, exit status 2, nothing that looks complete.
+check_bad() {  # name, expected message part
+  "$gg" explore --config "$data/$1.yaml" --out "$out/$1" --no-pictures >"$out/$1.log" 2>&1
+  local rc=$?
+  [ "$rc" -eq 2 ] || fail "$1: exit status $rc, expected 2"
+  grep -q "$2" "$out/$1.log" || fail "$1: message lacks '$2': $(cat "$out/$1.log")"
+  [ -e "$out/$1/metrics.json" ] && fail "$1: metrics.json written"
+  return 0
+}
+check_bad bad_explore_unknown_key "max_sped_mps"
+check_bad bad_explore_negative_speed "max_speed_mps"
+check_bad bad_explore_missing_world "no_such_world.yaml"
+check_bad bad_explore_start_in_wall "start"
+check_bad bad_explore_start_outside "outside"
+"$gg" explore --config "$data/explore_two_rooms_run.yaml" --snapshots every:x --out "$out/snap" \
+  >"$out/snap.log" 2>&1 && fail "--snapshots every:x accepted"
+echo "explore CLI: all checks passed"
