@@ -48,7 +48,9 @@ void ExplorationRRG::sampleInWindow(ob::State* out) {
     adapter_->setYaw(out, rng_.uniformReal(-M_PI, M_PI));
     if (si_->satisfiesBounds(out)) return;
   }
-  sampler_->sampleUniform(out);
+  // A disc mostly outside the space (a small world): the last sample clamped into the bounds.
+  // Not OMPL's sampler, whose generator is not the planner's seed: the run stays reproducible.
+  si_->enforceBounds(out);
 }
 
 ExplorationRRG::Node* ExplorationRRG::nearest(const Node& query) const {

@@ -72,7 +72,10 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.lookahead_m = m.number("lookahead_m", l.lookahead_m);
   l.no_gain_windows = integer(m, "no_gain_windows", l.no_gain_windows);
   l.clean_radius_m = m.number("clean_radius_m", l.clean_radius_m);
+  l.progress_timeout_s = m.number("progress_timeout_s", l.progress_timeout_s);
   l.candidate_refresh_m = m.number("candidate_refresh_m", l.candidate_refresh_m);
+  l.frontier_lattice_m = m.number("frontier_lattice_m", l.frontier_lattice_m);
+  l.frontier_reach_m = m.number("frontier_reach_m", l.frontier_reach_m);
   l.merge_distance_m = m.number("merge_distance_m", l.merge_distance_m);
   l.coverage_period_s = m.number("coverage_period_s", l.coverage_period_s);
   l.startup_turn = m.boolean("startup_turn", l.startup_turn);

@@ -90,4 +90,42 @@ Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
   return out;
 }
 
+double graphReach(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
+                  const std::vector<Vec3>& nodes, double sensor_height, double step,
+                  double radius) {
+  if (floor.reachable_cells == 0 || !(radius > 0.0)) return 0.0;
+  // Node grounds bucketed by x/y cells of `radius`, so each column looks at 3 x 3 buckets.
+  std::unordered_map<std::int64_t, std::vector<Vec3>> buckets;
+  const auto key = [radius](double x, double y) {
+    return (static_cast<std::int64_t>(std::floor(x / radius)) << 32) ^
+           (static_cast<std::int64_t>(std::floor(y / radius)) & 0xffffffff);
+  };
+  for (const Vec3& n : nodes) {
+    buckets[key(n.x(), n.y())].push_back(n - Vec3(0.0, 0.0, sensor_height));
+  }
+  std::size_t reached = 0;
+  for (int j = 0; j < floor.ny; ++j) {
+    for (int i = 0; i < floor.nx; ++i) {
+      const std::size_t c = floor.index(i, j);
+      if (!floor.reachable[c]) continue;
+      const Vec2 xy = truth.grid().cellCenter(world::Index3(i, j, 0)).head<2>();
+      bool hit = false;
+      for (int dx = -1; dx <= 1 && !hit; ++dx) {
+        for (int dy = -1; dy <= 1 && !hit; ++dy) {
+          const auto it = buckets.find(key(xy.x() + dx * radius, xy.y() + dy * radius));
+          if (it == buckets.end()) continue;
+          for (const Vec3& g : it->second) {
+            if ((g.head<2>() - xy).norm() <= radius && std::abs(g.z() - floor.ground[c]) <= step) {
+              hit = true;
+              break;
+            }
+          }
+        }
+      }
+      if (hit) ++reached;
+    }
+  }
+  return static_cast<double>(reached) / floor.reachable_cells;
+}
+
 }  // namespace gg::explore

@@ -15,7 +15,10 @@ void LoopConfig::validate() const {
   c.nonNegative("lookahead_m", lookahead_m);
   c.require(no_gain_windows >= 1, "no_gain_windows must be >= 1");
   c.nonNegative("clean_radius_m", clean_radius_m);
+  c.nonNegative("progress_timeout_s", progress_timeout_s);
   c.nonNegative("candidate_refresh_m", candidate_refresh_m);
+  c.inRange("frontier_lattice_m", frontier_lattice_m, 0.05, 10.0);
+  c.positive("frontier_reach_m", frontier_reach_m);
   c.inRange("merge_distance_m", merge_distance_m, 0.0, 1.0);
   c.positive("coverage_period_s", coverage_period_s);
   c.require(max_iterations >= 1, "max_iterations must be >= 1");

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 
 #include "explorer_impl.h"
 
@@ -50,6 +49,8 @@ const char* toString(Outcome o) {
       return "invalid_start";
     case Outcome::kGlobalPlan:
       return "global_plan";
+    case Outcome::kFrontierPlan:
+      return "frontier_plan";
     case Outcome::kNoCandidate:
       return "no_candidate";
   }
@@ -57,7 +58,10 @@ const char* toString(Outcome o) {
 }
 
 Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
-    : truth(t), config(c), graph(c.loop.merge_distance_m, c.loop.candidate_refresh_m) {
+    : truth(t),
+      config(c),
+      graph(c.loop.merge_distance_m, c.loop.candidate_refresh_m),
+      frontiers(c.loop.frontier_lattice_m, c.loop.clean_radius_m) {
   config.validate();
   floor = world::analyzeFloor(truth, config.robot);
   map = std::make_unique<map::OccupancyMap>(config.map,
@@ -232,41 +236,8 @@ const GlobalGraph& Explorer::globalGraph() const { return impl_->graph; }
 
 double Explorer::graphReach(double radius) const {
   const Impl& s = *impl_;
-  const world::DenseGrid& grid = s.truth.grid();
-  // Nodes bucketed by x/y cells of `radius`, each with its ground height.
-  std::unordered_map<std::int64_t, std::vector<Vec3>> buckets;
-  const auto key = [radius](double x, double y) {
-    return (static_cast<std::int64_t>(std::floor(x / radius)) << 32) ^
-           (static_cast<std::int64_t>(std::floor(y / radius)) & 0xffffffff);
-  };
-  for (const Vec3& n : s.graph.nodes()) {
-    buckets[key(n.x(), n.y())].push_back(n - Vec3(0, 0, s.config.robot.sensor_height));
-  }
-  const double step = s.config.robot.max_step + s.map->resolution();
-  std::size_t reached = 0;
-  for (int j = 0; j < s.floor.ny; ++j) {
-    for (int i = 0; i < s.floor.nx; ++i) {
-      const std::size_t c = s.floor.index(i, j);
-      if (!s.floor.reachable[c]) continue;
-      const Vec2 xy = grid.cellCenter(world::Index3(i, j, 0)).head<2>();
-      bool hit = false;
-      for (int dx = -1; dx <= 1 && !hit; ++dx) {
-        for (int dy = -1; dy <= 1 && !hit; ++dy) {
-          const auto it = buckets.find(key(xy.x() + dx * radius, xy.y() + dy * radius));
-          if (it == buckets.end()) continue;
-          for (const Vec3& g : it->second) {
-            if ((g.head<2>() - xy).norm() <= radius &&
-                std::abs(g.z() - s.floor.ground[c]) <= step) {
-              hit = true;
-              break;
-            }
-          }
-        }
-      }
-      reached += hit ? 1 : 0;
-    }
-  }
-  return s.floor.reachable_cells > 0 ? static_cast<double>(reached) / s.floor.reachable_cells : 0.0;
+  return explore::graphReach(s.truth, s.floor, s.graph.nodes(), s.config.robot.sensor_height,
+                             s.config.robot.max_step + s.map->resolution(), radius);
 }
 
 }  // namespace gg::explore

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gg/explore/explorer.h"
+#include "gg/explore/frontiers.h"
 #include "gg/map/state_classifier.h"
 #include "gg/planners/local_stage.h"
 #include "gg/sensor/simulated_lidar.h"
@@ -36,6 +37,8 @@ struct Explorer::Impl {
   // explorer_run.cpp
   void localIteration(IterationRecord& rec);
   std::optional<Termination> globalIteration(IterationRecord& rec);
+  // A relocation toward the newest reachable global frontier, or nullopt.
+  std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from);
   void snapshot(const IterationRecord& rec);
   void finish(Termination why);
 
@@ -51,6 +54,7 @@ struct Explorer::Impl {
   std::unique_ptr<planners::LocalStage> local;
   std::unique_ptr<gain::ExplorationRanker> shadow;
   GlobalGraph graph;
+  Frontiers frontiers;
   const Hooks* hooks = nullptr;
 
   RobotPose pose;

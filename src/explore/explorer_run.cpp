@@ -54,6 +54,8 @@ void Explorer::Impl::localIteration(IterationRecord& rec) {
     rec.outcome = plan.status == planners::LocalPlan::Status::kInvalidStart ? Outcome::kInvalidStart
                                                                             : Outcome::kNoGain;
   }
+  frontiers.update(*map, sensor, config.gain.window_half_extent_m.head<2>(), rec.iteration);
+  rec.frontiers = frontiers.size();
   rec.wall.selection_ms = msSince(t0);
 
   // The other gain on the same tree: timed (shadow gain) and/or kept for a snapshot.
@@ -93,12 +95,36 @@ void Explorer::Impl::snapshot(const IterationRecord& rec) {
   hooks->snapshot(view);
 }
 
+std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(int from) {
+  // Newest frontier first: the global-graph node closest to it (x/y, same storey) that the robot
+  // is not already standing at and that A* reaches. A frontier without such a node is given up.
+  const Vec2 robot = graph.nodes()[from].head<2>();
+  for (const Frontiers::Frontier& f : frontiers.list()) {
+    const int node =
+        graph.nearestWithin(f.position, config.loop.frontier_reach_m, config.robot.max_step + 0.5);
+    if (node >= 0 && (graph.nodes()[node].head<2>() - robot).norm() > config.loop.clean_radius_m) {
+      std::vector<int> path = graph.shortestPath(from, node);
+      if (!path.empty()) return std::make_pair(Candidate{node, f.iteration, 0.0}, std::move(path));
+    }
+    frontiers.clean(f.position.head<2>());
+  }
+  return std::nullopt;
+}
+
 std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec) {
   const auto t0 = Clock::now();
   // The local stage has just looked around the robot and found nothing worth driving to.
   graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
+  frontiers.clean(sensor.head<2>());
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
   auto relocation = from >= 0 ? graph.relocation(from, config.loop.clean_radius_m) : std::nullopt;
+  if (relocation) {
+    rec.outcome = Outcome::kGlobalPlan;
+  } else if (from >= 0) {
+    relocation = frontierRelocation(from);
+    if (relocation) rec.outcome = Outcome::kFrontierPlan;
+  }
+  rec.frontiers = frontiers.size();
   rec.wall.global_ms = msSince(t0);
   rec.nodes = graph.nodes().size();
   rec.edges = graph.edgeCount();
@@ -115,7 +141,6 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec)
   }
   ++result.global_relocations;
   const Candidate target = relocation->first;
-  rec.outcome = Outcome::kGlobalPlan;
   rec.best_node = target.node;
   rec.best_gain_m3 = target.gain_m3;
   std::vector<Vec3> waypoints;
@@ -157,7 +182,15 @@ ExploreResult Explorer::run(const Hooks& hooks) {
   Stage stage = Stage::kLocal;
   int iterations = 0;
   std::optional<Termination> end;
+  double watchdog_from = 0.0;  // the watchdog measures progress since this time
   while (!(end = s.shouldStop(iterations))) {
+    const double timeout = s.config.loop.progress_timeout_s;
+    if (stage == Stage::kLocal && timeout > 0.0 &&
+        s.t - std::max(s.last_gain_t, watchdog_from) >= timeout) {
+      stage = Stage::kGlobal;
+      watchdog_from = s.t;
+      ++s.result.watchdog_relocations;
+    }
     IterationRecord rec;
     rec.iteration = iterations++;
     rec.t_s = s.t;
@@ -177,6 +210,7 @@ ExploreResult Explorer::run(const Hooks& hooks) {
     } else {
       s.result.iterations.push_back(rec);
       end = s.globalIteration(s.result.iterations.back());
+      watchdog_from = s.t;
       stage = Stage::kLocal;
       s.no_gain_windows = 0;
     }

@@ -165,6 +165,20 @@ std::vector<int> GlobalGraph::shortestPath(int from, int to) const {
   return path;
 }
 
+int GlobalGraph::nearestWithin(const Vec3& p, double max_xy, double max_dz) const {
+  int best = -1;
+  double best2 = max_xy * max_xy;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (std::abs(nodes_[i].z() - p.z()) > max_dz) continue;
+    const double d2 = (nodes_[i].head<2>() - p.head<2>()).squaredNorm();
+    if (d2 <= best2) {
+      best2 = d2;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
 int GlobalGraph::nearest(const Vec3& p) const {
   int best = -1;
   double best2 = std::numeric_limits<double>::infinity();

@@ -121,6 +121,7 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   o << "  \"global_relocations\": " << r.global_relocations << ",\n";
   o << "  \"planner_time_limits\": " << r.planner_time_limits << ",\n";
   o << "  \"obstacle_stops\": " << r.obstacle_stops << ",\n";
+  o << "  \"watchdog_relocations\": " << r.watchdog_relocations << ",\n";
   o << "  \"max_speed_mps\": " << num(config.loop.max_speed_mps) << ",\n";
   o << "  \"replan_period_s\": " << num(config.loop.replan_period_s) << ",\n";
   o << "  \"collision_events\": [";
@@ -176,13 +177,13 @@ std::string trajectoryCsv(const explore::ExploreResult& r) {
 std::string iterationsCsv(const explore::ExploreResult& r) {
   std::ostringstream o;
   o << "iteration,t_s,stage,nodes,edges,failures_occupied,failures_unknown,"
-       "failures_beyond_window,carried_vch,best_node,best_gain_m3,best_score,outcome\n";
+       "failures_beyond_window,carried_vch,best_node,best_gain_m3,best_score,outcome,frontiers\n";
   for (const explore::IterationRecord& it : r.iterations) {
     o << it.iteration << ',' << fixed(it.t_s, 2) << ',' << explore::toString(it.stage) << ','
       << it.nodes << ',' << it.edges << ',' << it.failures[1] << ',' << it.failures[2] << ','
       << it.failures[3] << ',' << it.carried_vch << ',' << it.best_node << ','
       << fixed(it.best_gain_m3, 4) << ',' << fixed(it.best_score, 6) << ','
-      << explore::toString(it.outcome) << '\n';
+      << explore::toString(it.outcome) << ',' << it.frontiers << '\n';
   }
   return o.str();
 }

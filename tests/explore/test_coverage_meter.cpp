@@ -94,3 +94,31 @@ TEST(CoverageMeterInputTest, OddFloorAndFarFrame) {
 
 }  // namespace
 }  // namespace gg::explore
+
+namespace gg::explore {
+namespace {
+
+// Graph reach on the box room (reachable: 94 x 94 columns, x and y in [0.3, 9.7]): one node at
+// the centre reaches the columns whose centres lie within 1 m, counted here by hand; a node one
+// metre higher (another storey) reaches nothing; two far apart nodes add up.
+TEST_F(CoverageMeterTest, GraphReachCountsColumnsNearNodesOnTheSameGround) {
+  const double h = robot_.sensor_height;
+  std::size_t within = 0;
+  for (int j = 0; j < floor_.ny; ++j) {
+    for (int i = 0; i < floor_.nx; ++i) {
+      if (!floor_.reachable[floor_.index(i, j)]) continue;
+      const Vec2 c = truth_.grid().cellCenter(world::Index3(i, j, 0)).head<2>();
+      if ((c - Vec2(5.0, 5.0)).norm() <= 1.0) ++within;
+    }
+  }
+  EXPECT_NEAR(within * 0.01, 3.14159, 0.05);  // a 1 m disc of 0.1 m columns
+  const double one = graphReach(truth_, floor_, {Vec3(5.0, 5.0, h)}, h, 0.3);
+  EXPECT_DOUBLE_EQ(one, static_cast<double>(within) / floor_.reachable_cells);
+  EXPECT_EQ(graphReach(truth_, floor_, {Vec3(5.0, 5.0, h + 1.0)}, h, 0.3), 0.0);
+  const double two = graphReach(truth_, floor_, {Vec3(5.0, 5.0, h), Vec3(2.0, 2.0, h)}, h, 0.3);
+  EXPECT_DOUBLE_EQ(two, 2.0 * one);
+  EXPECT_EQ(graphReach(truth_, floor_, {}, h, 0.3), 0.0);
+}
+
+}  // namespace
+}  // namespace gg::explore

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gg/config/world_loader.h"
+#include "gg/explore/frontiers.h"
 #include "gg/explore/global_graph.h"
 #include "gg/explore/robot_driver.h"
 #include "gg/world/reachability.h"
@@ -125,6 +126,65 @@ TEST(GlobalGraph, CandidatesAreRefreshedByNewGraphsAndTakenMostRecentFirst) {
   // Candidates near the robot are not relocation targets; dropping them leaves none.
   EXPECT_FALSE(g.relocation(/*from=*/3, /*min_distance=*/3.0).has_value());
   EXPECT_TRUE(g.candidates().empty());
+}
+
+}  // namespace
+}  // namespace gg::explore
+
+namespace gg::explore {
+namespace {
+
+// A map whose sensor-height layer is free for x < 5 and unknown beyond, with a wall segment
+// (occupied) at y in [6, 7]: the frontiers are the unknown lattice points next to the free part,
+// except those next to the wall.
+TEST(Frontiers, FindsUnknownNextToFreeAndNotNextToOccupied) {
+  map::OccupancyMap map{map::MapConfig()};
+  const double z = 0.75;
+  std::vector<Vec3> free, wall;
+  for (double x = 0.15; x < 5.0; x += 0.3) {
+    for (double y = 0.15; y < 10.0; y += 0.3) {
+      ((y > 6.0 && y < 7.0 && x > 4.5) ? wall : free).push_back(Vec3(x, y, z));
+    }
+  }
+  map.setCells(free, CellState::kFree);
+  map.setCells(wall, CellState::kOccupied);
+  Frontiers f(0.8, 3.0);
+  f.update(map, Vec3(4.0, 4.8, z), Vec2(6.0, 6.0), /*iteration=*/7);
+  int east = 0;
+  for (const Frontiers::Frontier& p : f.list()) {
+    const Vec3& q = p.position;
+    EXPECT_EQ(map.cellState(q), CellState::kUnknown);
+    EXPECT_EQ(p.iteration, 7);
+    // The unknown voxels east of the free part ([5.1, 5.4) in x), but none beside the wall;
+    // the other frontiers lie on the free part's outer edges (x < 0, y < 0, y > 10).
+    const bool edge = q.x() < 0.0 || q.y() < 0.0 || q.y() > 9.9;
+    if (!edge) {
+      EXPECT_GT(q.x(), 5.1) << q.transpose();
+      EXPECT_LT(q.x(), 5.4) << q.transpose();
+      EXPECT_FALSE(q.y() > 6.0 && q.y() < 6.9) << q.transpose();  // beside the wall voxels
+      ++east;
+    }
+  }
+  EXPECT_GE(east, 6);  // the 0.8 m lattice cells along x = 5.25, y in [0, 10], minus the wall
+  // Once the unknown part is observed, re-validation drops every frontier.
+  std::vector<Vec3> rest;
+  for (double x = 5.05; x < 12.0; x += 0.3) {
+    for (double y = 0.15; y < 10.0; y += 0.3) rest.push_back(Vec3(x, y, z));
+  }
+  Frontiers g = f;
+  map.setCells(rest, CellState::kFree);
+  g.update(map, Vec3(4.0, 4.8, z), Vec2(6.0, 6.0), 8);
+  for (const Frontiers::Frontier& p : g.list()) {
+    const Vec3& q = p.position;
+    EXPECT_TRUE(q.x() < 0.0 || q.y() < 0.0 || q.y() > 9.9 || q.x() > 11.9) << q.transpose();
+  }
+  // Cleaning gives up on the frontiers near a point for good.
+  const std::size_t before = f.size();
+  f.clean(Vec2(5.2, 1.0));
+  EXPECT_LT(f.size(), before);
+  for (const Frontiers::Frontier& p : f.list()) {
+    EXPECT_GT((p.position.head<2>() - Vec2(5.2, 1.0)).norm(), 3.0);
+  }
 }
 
 }  // namespace

@@ -63,6 +63,13 @@ class CoverageMeter {
   Aabb bounds_;
 };
 
+/// Graph reach: the fraction of the reachable floor whose column centre lies within `radius`
+/// (x/y) of a graph node standing on the same ground, i.e. whose ground is within `step` of the
+/// node's height minus `sensor_height` (nodes are sensor positions). 0 without reachable floor.
+double graphReach(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
+                  const std::vector<Vec3>& nodes, double sensor_height, double step,
+                  double radius = 1.0);
+
 }  // namespace gg::explore
 
 #endif  // GG_EXPLORE_COVERAGE_METER_H_

@@ -33,9 +33,18 @@ struct LoopConfig {
   /// Consecutive local iterations without a viewpoint before the global stage relocates the
   /// robot (DSVP's indoor keepTryingNum is 3 extra growths; the issue: 2-3 windows).
   int no_gain_windows = 2;
+  /// DSVP's mission watchdog: when the local stage keeps choosing viewpoints but observed
+  /// coverage has not grown for this long (simulated s), the goal is abandoned and the global
+  /// stage relocates the robot (0 disables it). It breaks the loops between viewpoints whose gain
+  /// never materialises, e.g. space that only a detour reveals.
+  double progress_timeout_s = 30.0;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the
   /// local stage has just looked there and found nothing (DSVP "cleans" frontiers within 3 m).
   double clean_radius_m = 3.0;
+  /// Spacing of the global frontiers' lattice (DSVP: 0.8 m) and how far (x/y) a frontier may lie
+  /// from the global-graph node the robot drives to for it (DSVP: sensor range + gain range).
+  double frontier_lattice_m = 0.8;
+  double frontier_reach_m = 20.0;
   /// Candidates within this x/y distance of a new local graph's node are rescored by it.
   double candidate_refresh_m = 1.0;
   /// Local graph nodes closer than this (3-D) to a global node are merged into it.

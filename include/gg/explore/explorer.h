@@ -37,7 +37,14 @@ enum class Termination {
 const char* toString(Termination t);
 
 /// What one local or global iteration decided.
-enum class Outcome { kLocalPlan, kNoGain, kInvalidStart, kGlobalPlan, kNoCandidate };
+enum class Outcome {
+  kLocalPlan,
+  kNoGain,
+  kInvalidStart,
+  kGlobalPlan,    ///< Relocation to a gain candidate.
+  kFrontierPlan,  ///< Relocation toward a global frontier (no gain candidate was left).
+  kNoCandidate
+};
 const char* toString(Outcome o);
 
 /// One coverage sample (LoopConfig: every coverage period of simulated time).
@@ -77,6 +84,7 @@ struct IterationRecord {
   std::size_t nodes = 0, edges = 0;
   std::size_t failures[4] = {0, 0, 0, 0};  ///< By PointLabel (index 0 unused).
   std::size_t carried_vch = 0;             ///< Failure records carried from earlier windows.
+  std::size_t frontiers = 0;               ///< Global frontiers known after the iteration.
   int best_node = -1;
   double best_gain_m3 = 0.0;
   double best_score = 0.0;
@@ -104,6 +112,8 @@ struct ExploreResult {
   std::optional<double> time_to_95_s, time_to_99_s;
   int local_iterations = 0, global_relocations = 0;
   int planner_time_limits = 0;  ///< Iterations whose solve() hit the wall-clock safety limit.
+  /// Times the watchdog (LoopConfig::progress_timeout_s) sent the robot to the global stage.
+  int watchdog_relocations = 0;
   /// Times the robot stopped because its map showed an obstacle on the path ahead.
   int obstacle_stops = 0;
   std::vector<CollisionEvent> collisions;

@@ -52,6 +52,8 @@ class GlobalGraph {
   std::vector<int> shortestPath(int from, int to) const;
   /// The node nearest to `p` (3-D), or -1 on an empty graph.
   int nearest(const Vec3& p) const;
+  /// The node x/y-nearest to `p` within `max_xy` whose height differs by at most `max_dz`, or -1.
+  int nearestWithin(const Vec3& p, double max_xy, double max_dz) const;
 
   const std::vector<Vec3>& nodes() const { return nodes_; }
   const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }

@@ -1,0 +1,83 @@
+#include "gg/explore/frontiers.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gg::explore {
+
+Frontiers::Frontiers(double lattice, double clean_radius)
+    : lattice_(lattice), clean_radius_(clean_radius) {}
+
+std::int64_t Frontiers::key(const Vec3& p) const {
+  const auto axis = [this](double v) {
+    return static_cast<std::int64_t>(std::llround(v / lattice_)) + (std::int64_t{1} << 30);
+  };
+  return (axis(p.x()) << 31) | axis(p.y());
+}
+
+bool Frontiers::isFrontier(const map::OccupancyMap& map, const Vec3& p) const {
+  if (map.cellState(p) != CellState::kUnknown) return false;
+  const double r = map.resolution();
+  bool free = false;
+  for (const Vec2& d : {Vec2(r, 0.0), Vec2(-r, 0.0), Vec2(0.0, r), Vec2(0.0, -r)}) {
+    const CellState s = map.cellState(p + Vec3(d.x(), d.y(), 0.0));
+    if (s == CellState::kOccupied) return false;
+    free = free || s == CellState::kFree;
+  }
+  return free;
+}
+
+bool Frontiers::nearCleaned(const Vec2& p) const {
+  const double r2 = clean_radius_ * clean_radius_;
+  return std::any_of(cleaned_.begin(), cleaned_.end(),
+                     [&](const Vec2& c) { return (c - p).squaredNorm() <= r2; });
+}
+
+void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const Vec2& half,
+                       int iteration) {
+  // A frontier that is no longer one is dropped; its cell may find another voxel below.
+  for (auto it = frontiers_.begin(); it != frontiers_.end();) {
+    it = isFrontier(map, it->second.position) ? std::next(it) : frontiers_.erase(it);
+  }
+  const int nx = static_cast<int>(std::floor(half.x() / lattice_));
+  const int ny = static_cast<int>(std::floor(half.y() / lattice_));
+  const double x0 = std::round(center.x() / lattice_) * lattice_;
+  const double y0 = std::round(center.y() / lattice_) * lattice_;
+  // A lattice cell holds a frontier when one of its map voxels is one (a thin free/unknown
+  // boundary would slip between lattice points otherwise); the first such voxel represents it.
+  const double r = map.resolution();
+  const int sub = std::max(1, static_cast<int>(std::ceil(lattice_ / r)));
+  for (int j = -ny; j <= ny; ++j) {
+    for (int i = -nx; i <= nx; ++i) {
+      const Vec3 c(x0 + i * lattice_, y0 + j * lattice_, center.z());
+      if (frontiers_.count(key(c)) > 0 || nearCleaned(c.head<2>())) continue;
+      for (int v = 0; v < sub * sub; ++v) {
+        const Vec3 p = c + Vec3((v % sub + 0.5) * lattice_ / sub - 0.5 * lattice_,
+                                (v / sub + 0.5) * lattice_ / sub - 0.5 * lattice_, 0.0);
+        if (isFrontier(map, p)) {
+          frontiers_.emplace(key(c), Frontier{p, iteration});
+          break;
+        }
+      }
+    }
+  }
+}
+
+void Frontiers::clean(const Vec2& p) {
+  cleaned_.push_back(p);
+  const double r2 = clean_radius_ * clean_radius_;
+  for (auto it = frontiers_.begin(); it != frontiers_.end();) {
+    it = (it->second.position.head<2>() - p).squaredNorm() <= r2 ? frontiers_.erase(it)
+                                                                 : std::next(it);
+  }
+}
+
+std::vector<Frontiers::Frontier> Frontiers::list() const {
+  std::vector<Frontier> out;
+  for (const auto& [k, f] : frontiers_) out.push_back(f);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Frontier& a, const Frontier& b) { return a.iteration > b.iteration; });
+  return out;
+}
+
+}  // namespace gg::explore
