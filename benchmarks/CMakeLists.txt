@@ -32,3 +32,8 @@ gg_add_benchmark(bench_foundation SOURCES bench_foundation.cpp DEPS gg_bench_sce
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake OPTIONAL)
+
+# The exploration loop: sim speed and per-phase medians over the first simulated minute.
+gg_add_benchmark(bench_explore SOURCES bench_explore.cpp DEPS gg::explore gg::config
+                 SMOKE_FILTER "BM_Explore/0/0")
+target_compile_definitions(bench_explore PRIVATE GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")

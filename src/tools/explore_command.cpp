@@ -115,7 +115,8 @@ Command addExploreCommand(CLI::App& app) {
   struct Options {
     std::string config, gain, out = "out/explore", snapshots;
     unsigned seed = 1;
-    bool seed_given = false, shadow = false, no_pictures = false;
+    double max_sim_time = 0.0;
+    bool shadow = false, no_pictures = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--config", o->config, "Exploration YAML (configs/explore/)")
@@ -129,6 +130,9 @@ Command addExploreCommand(CLI::App& app) {
                 "Also evaluate the other gain on every tree (timed, not deciding)");
   cmd->add_option("--snapshots", o->snapshots,
                   "Iterations to snapshot for the Fig. 7 pictures: a list (3,10,42) or every:N");
+  cmd->add_option("--max-sim-time", o->max_sim_time,
+                  "Cap of simulated time in s (overrides loop.max_sim_time_s)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-pictures", o->no_pictures, "Do not run scripts/plot_exploration");
   return [cmd, o]() {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -138,6 +142,7 @@ Command addExploreCommand(CLI::App& app) {
     if (!o->gain.empty()) c.gain.method = gain::parseGainMethod(o->gain);
     if (cmd->count("--seed") > 0) c.seed = o->seed;
     if (o->shadow) c.shadow_gain = true;
+    if (cmd->count("--max-sim-time") > 0) c.loop.max_sim_time_s = o->max_sim_time;
     const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);
     explore::Explorer explorer(truth, c);  // validates the start in the ground truth
 
@@ -185,7 +190,9 @@ Command addExploreCommand(CLI::App& app) {
     info.config_file = o->config;
     info.seed = c.seed;
     info.shadow_gain = c.shadow_gain;
-    info.config_hash = fnv1a(method + "|" + std::to_string(c.seed), fnv1a(readFile(o->config)));
+    info.config_hash =
+        fnv1a(method + "|" + std::to_string(c.seed) + "|" + std::to_string(c.loop.max_sim_time_s),
+              fnv1a(readFile(o->config)));
     writeFileAtomic((out / "coverage.csv").string(), coverageCsv(r));
     writeFileAtomic((out / "trajectory.csv").string(), trajectoryCsv(r));
     writeFileAtomic((out / "iterations.csv").string(), iterationsCsv(r));
