@@ -25,7 +25,8 @@ gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test
 # Whole explorations of a small world: an integration test (too slow for the sanitizer pass).
 add_executable(test_gg_explorer explore/test_explorer.cpp)
 target_link_libraries(test_gg_explorer PRIVATE gg::explore gg::config GTest::gtest_main)
-target_compile_definitions(test_gg_explorer PRIVATE GG_TESTS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_gg_explorer PRIVATE GG_TESTS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                   GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 gg_set_target_properties(test_gg_explorer)
 gtest_discover_tests(test_gg_explorer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 600)
 gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp io/test_canvas.cpp DEPS gg::io)
@@ -79,6 +80,12 @@ if(GG_BUILD_TOOLS)
              COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/real_maps/geb079.yaml"
                      --probe-z 0.65 --out "${CMAKE_CURRENT_BINARY_DIR}/cli/geb079")
     set_tests_properties(cli_world_geb079 PROPERTIES LABELS cli TIMEOUT 300)
+    # A minute of exploration on the real scan as ground truth.
+    add_test(NAME cli_explore_geb079
+             COMMAND graphgain explore --config "${PROJECT_SOURCE_DIR}/configs/explore/geb079.yaml"
+                     --max-sim-time 60 --no-pictures --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_geb079")
+    set_tests_properties(cli_explore_geb079 PROPERTIES LABELS cli TIMEOUT 600
+                         PASS_REGULAR_EXPRESSION "coverage: +observed")
   endif()
 endif()
 

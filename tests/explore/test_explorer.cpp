@@ -111,3 +111,21 @@ TEST(Explorer, RejectsAStartOutsideTheWorldAndBadLoopSettings) {
 
 }  // namespace
 }  // namespace gg::explore
+
+namespace gg::explore {
+namespace {
+
+// Every shipped exploration config loads under the strict reader and validates.
+TEST(ExploreConfigs, EveryShippedConfigLoads) {
+  const std::string dir = std::string(GG_CONFIGS_DIR) + "/explore/";
+  for (const char* name : {"railing_room", "railing_alcove", "indoor_corridors", "geb079"}) {
+    SCOPED_TRACE(name);
+    const config::ExploreFile f = config::loadExploreFile(dir + name + ".yaml");
+    EXPECT_FALSE(f.world.empty());
+    EXPECT_EQ(f.config.robot.unobserved_floor, map::RobotConfig::UnobservedFloor::kAssumeLevel);
+    EXPECT_EQ(f.config.planner_params.at("window_half_x"), "15");
+  }
+}
+
+}  // namespace
+}  // namespace gg::explore
