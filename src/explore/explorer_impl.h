@@ -40,6 +40,10 @@ struct Explorer::Impl {
   // A relocation toward the newest reachable global frontier, or nullopt.
   std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from);
   void snapshot(const IterationRecord& rec);
+  // Removes the edges of a global path that the robot's map now shows blocked.
+  void dropBlockedEdges(const std::vector<int>& path);
+  // Drives back to the start along the global graph (LoopConfig::return_home).
+  std::optional<Termination> returnHome();
   void finish(Termination why);
 
   const world::GroundTruth& truth;

@@ -131,13 +131,7 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec)
   if (!relocation) {
     rec.outcome = Outcome::kNoCandidate;
     if (!config.loop.return_home || from < 0) return Termination::kNoCandidates;
-    // The first global node is the start's root.
-    const std::vector<int> home = graph.shortestPath(from, 0);
-    std::vector<Vec3> waypoints;
-    for (int n : home) waypoints.push_back(graph.nodes()[n]);
-    driver->setPath(waypoints);
-    const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
-    return d == Drive::kStopped ? std::nullopt : std::optional(Termination::kReturnedHome);
+    return returnHome();
   }
   ++result.global_relocations;
   const Candidate target = relocation->first;
@@ -148,23 +142,43 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec)
   driver->setPath(waypoints);
   local->adopt(waypoints);
   const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
-  if (d == Drive::kObstacle) {
-    // The global graph's edges were valid in the map of their time; the ones ahead that the
-    // map now shows blocked are removed, so the next relocation routes around them.
-    const std::vector<int>& path = relocation->second;
-    map->updateInner();
-    for (std::size_t i = std::max<std::size_t>(driver->nextIndex(), 1); i < path.size(); ++i) {
-      const Vec3& a = graph.nodes()[path[i - 1]];
-      const Vec3& b = graph.nodes()[path[i]];
-      if (classifier->classifyMotion(a, b).state == map::StateClass::kOccupied) {
-        graph.removeEdge(path[i - 1], path[i]);
-      }
-    }
-    driver->clearPath();
-  }
+  if (d == Drive::kObstacle) dropBlockedEdges(relocation->second);
   // A target the robot could not reach is given up, so it is not chosen again.
   if (d == Drive::kBlocked) graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
   return std::nullopt;
+}
+
+void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {
+  // The global graph's edges were valid in the map of their time; the ones ahead that the map
+  // now shows blocked are removed, so the next global path routes around them.
+  map->updateInner();
+  for (std::size_t i = std::max<std::size_t>(driver->nextIndex(), 1); i < path.size(); ++i) {
+    const Vec3& a = graph.nodes()[path[i - 1]];
+    const Vec3& b = graph.nodes()[path[i]];
+    if (classifier->classifyMotion(a, b).state == map::StateClass::kOccupied) {
+      graph.removeEdge(path[i - 1], path[i]);
+    }
+  }
+  driver->clearPath();
+}
+
+std::optional<Termination> Explorer::Impl::returnHome() {
+  // Along the global graph to its first node, the start's root; a path the robot's map shows
+  // blocked loses its blocked edges and is planned again, a bounded number of times.
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const std::vector<int> home = graph.shortestPath(graph.nearest(sensor), 0);
+    if (home.empty()) break;
+    std::vector<Vec3> waypoints;
+    for (int n : home) waypoints.push_back(graph.nodes()[n]);
+    driver->setPath(waypoints);
+    const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+    if (d == Drive::kStopped) return std::nullopt;
+    if (d == Drive::kReached) return Termination::kReturnedHome;
+    if (d == Drive::kObstacle) dropBlockedEdges(home);
+    if (d == Drive::kBlocked) break;
+  }
+  // No way home on the graph: explored out all the same.
+  return Termination::kNoCandidates;
 }
 
 void Explorer::Impl::finish(Termination why) {

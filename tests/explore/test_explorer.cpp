@@ -129,3 +129,22 @@ TEST(ExploreConfigs, EveryShippedConfigLoads) {
 
 }  // namespace
 }  // namespace gg::explore
+
+namespace gg::explore {
+namespace {
+
+TEST(Explorer, ReturnsHomeWhenAsked) {
+  Loaded l = load(gain::GainMethod::kGraph);
+  l.config.loop.return_home = true;
+  Explorer explorer(l.truth, l.config);
+  const ExploreResult r = explorer.run();
+  EXPECT_EQ(r.termination, Termination::kReturnedHome);
+  EXPECT_TRUE(r.completed);
+  ASSERT_FALSE(r.trajectory.empty());
+  const Vec3& end = r.trajectory.back().sensor;
+  EXPECT_LT((end.head<2>() - Vec2(l.truth.start().x, l.truth.start().y)).norm(), 1.0);
+  EXPECT_TRUE(r.collisions.empty());
+}
+
+}  // namespace
+}  // namespace gg::explore
