@@ -1,8 +1,10 @@
-// Benchmarks of the foundation: state and motion classification on a map snapshot, and one
-// LiDAR scan simulated and inserted on the default world. Build Release (RelWithDebInfo -O2);
-// never benchmark Debug builds.
+// Benchmarks of the foundation: state and motion classification on a map snapshot, one LiDAR
+// scan simulated and inserted on the default world, and scan insertion along a drive. Build
+// Release (RelWithDebInfo -O2); never benchmark Debug builds.
+#include <cmath>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "map_snapshot.h"
 #include <benchmark/benchmark.h>
@@ -61,6 +63,71 @@ void BM_ScanSimulateAndInsert(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ScanSimulateAndInsert)->Unit(benchmark::kMillisecond);
+
+// A realistic scan sequence: 30 s of a slow drive from the start (5 scans per second, 0.1 m per
+// scan, a random walk on reachable floor), simulated once per process.
+const std::vector<sensor::Scan>& driveScans() {
+  static const std::vector<sensor::Scan> scans = [] {
+    const bench::MapSnapshot& s = bench::MapSnapshot::get();
+    sensor::SimulatedLidar lidar(s.truth.grid(), sensor::LidarConfig());
+    std::vector<sensor::Scan> out(150);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> turn(-0.3, 0.3);
+    Vec3 p = s.sensor;
+    double yaw = s.truth.start().yaw;
+    for (sensor::Scan& scan : out) {
+      lidar.scan(p, yaw, scan);
+      for (int tries = 0; tries < 50; ++tries) {
+        const Vec3 q = p + 0.1 * Vec3(std::cos(yaw), std::sin(yaw), 0.0);
+        const auto l = s.truth.grid().localIndex(q);
+        if (l && s.floor.reachable[s.floor.index(l->x(), l->y())]) {
+          p = q;
+          break;
+        }
+        yaw += 1.0;  // blocked: turn away and try again
+      }
+      yaw += turn(rng);
+    }
+    return out;
+  }();
+  return scans;
+}
+
+// Reports the time per inserted scan next to the time per iteration.
+void countScans(benchmark::State& state, std::size_t scans_per_iteration) {
+  state.counters["per_scan"] = benchmark::Counter(
+      static_cast<double>(scans_per_iteration),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// range(0): OctoMap's insertPointCloud, the reference (0), or the exact fast path (1), inserting
+// the drive's scans into a fresh map without the inner update, as the exploration loop does.
+void BM_InsertScan(benchmark::State& state) {
+  const std::vector<sensor::Scan>& scans = driveScans();
+  for (auto _ : state) {
+    map::OccupancyMap m{map::MapConfig()};
+    m.setFastInsert(state.range(0) != 0);
+    for (const sensor::Scan& scan : scans) m.insertScan(scan.points, scan.origin, false);
+    benchmark::DoNotOptimize(m.octree()->size());
+  }
+  countScans(state, scans.size());
+}
+BENCHMARK(BM_InsertScan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// As BM_InsertScan, into the map that the drive has already made: the scans of a robot in
+// explored space, where most of every scan's voxels are already clamped.
+void BM_InsertScanKnownSpace(benchmark::State& state) {
+  const std::vector<sensor::Scan>& scans = driveScans();
+  map::OccupancyMap m{map::MapConfig()};
+  m.setFastInsert(state.range(0) != 0);
+  for (const sensor::Scan& scan : scans) m.insertScan(scan.points, scan.origin, false);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const sensor::Scan& scan = scans[i++ % scans.size()];
+    m.insertScan(scan.points, scan.origin, false);
+  }
+}
+BENCHMARK(BM_InsertScanKnownSpace)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

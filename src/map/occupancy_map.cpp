@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scan_integrator.h"
 #include <octomap/AbstractOcTree.h>
 
 #include "gg/common/error.h"
@@ -55,7 +56,10 @@ OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : 
   origin_ = ((frame_origin / res).array().round() * res).matrix();
   tree_ = std::make_shared<octomap::OcTree>(res);
   applyConfig(*tree_, config_);
+  integrator_ = std::make_shared<detail::ScanIntegrator>();
 }
+
+void OccupancyMap::invalidateCache() { integrator_->clear(); }
 
 double OccupancyMap::addressableHalfExtent() const {
   // One cell of margin keeps float rounding at the range's edge out of the checked conversion.
@@ -127,26 +131,33 @@ OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
   map.tree_ = std::shared_ptr<octomap::OcTree>(tree.release());
   // The file's log-odds are kept; only the thresholds used for classification come from config.
   applyConfig(*map.tree_, map.config_);
+  map.invalidateCache();
   return map;
 }
 
 void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origin,
                               bool update_inner) {
-  octomap::Pointcloud& cloud = scratch_;
-  cloud.clear();
   // Converted to the map frame in double precision first, so that far coordinates keep their
   // centimetres when OctoMap narrows them to float.
-  for (const Vec3& w : points) {
-    const Vec3 p = toLocal(w);
-    cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                    static_cast<float>(p.z()));
-  }
   const Vec3 lo = toLocal(origin);
   const octomap::point3d o(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
                            static_cast<float>(lo.z()));
-  // Lazy evaluation with discretisation is 1.6-2x faster; inner nodes must then be refreshed,
-  // or FCL, which prunes its descent on inner values, would not see the new obstacles.
-  tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true, /*discretize=*/true);
+  if (fast_insert_ && detail::ScanIntegrator::supports(*tree_)) {
+    integrator_->insert(*tree_, points, origin_, o, config_.max_range);
+  } else {
+    octomap::Pointcloud& cloud = scratch_;
+    cloud.clear();
+    for (const Vec3& w : points) {
+      const Vec3 p = toLocal(w);
+      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                      static_cast<float>(p.z()));
+    }
+    // Lazy evaluation with discretisation is 1.6-2x faster; inner nodes must then be refreshed,
+    // or FCL, which prunes its descent on inner values, would not see the new obstacles.
+    tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true, /*discretize=*/true);
+    // The integrator has not seen these writes, so what it remembers may be stale.
+    integrator_->clear();
+  }
   inner_pending_ = true;
   if (update_inner) updateInner();
   ++revision_;
@@ -159,6 +170,7 @@ void OccupancyMap::updateInner() {
 }
 
 void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bool update_inner) {
+  integrator_->beginWrites(*tree_);
   for (const Vec3& w : points) {
     const Vec3 p = toLocal(w);
     octomap::OcTreeKey key;
@@ -170,7 +182,10 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
                                                     : tree_->getClampingThresMinLog();
       tree_->setNodeValue(key, v, /*lazy_eval=*/true);
     }
+    // Each write changes only this key's voxel (see ScanIntegrator), so the rest stays exact.
+    integrator_->noteSet(key, state);
   }
+  integrator_->noteWritesDone(*tree_);
   inner_pending_ = true;
   if (update_inner) updateInner();
   ++revision_;

@@ -1,10 +1,20 @@
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "support/map_builders.h"
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include "gg/common/error.h"
+#include "gg/config/world_loader.h"
 #include "gg/map/occupancy_map.h"
+#include "gg/map/robot_footprint.h"
+#include "gg/sensor/simulated_lidar.h"
 
 namespace gg::map {
 namespace {
@@ -71,6 +81,212 @@ TEST(OccupancyMapTest, KnownVolumeClipsToBox) {
   EXPECT_NEAR(v.occupied, 1.5 * 3 * 0.3, 1e-6);
   EXPECT_NEAR(v.free, 1.5 * 3 * 1.8, 1e-6);
   EXPECT_NEAR(map.knownVolume(Aabb{Vec3(10, 10, 0), Vec3(11, 11, 1)}).known(), 0.0, 1e-12);
+}
+
+// Bit-for-bit comparison of two octrees: the same nodes (inner nodes and pruned leaves
+// included) with the same log-odds, and optionally the same .bt bytes (OctoMap logs a line).
+std::uint32_t bits(float v) {
+  std::uint32_t u = 0;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+
+// `path` holds the child indices from the root to the nodes compared (for the message).
+::testing::AssertionResult sameSubtree(const octomap::OcTree& a, const octomap::OcTreeNode* na,
+                                       const octomap::OcTree& b, const octomap::OcTreeNode* nb,
+                                       std::string& path) {
+  if (bits(na->getLogOdds()) != bits(nb->getLogOdds())) {
+    return ::testing::AssertionFailure() << "log-odds differ at child path '" << path
+                                         << "': " << na->getLogOdds() << " vs " << nb->getLogOdds();
+  }
+  for (unsigned i = 0; i < 8; ++i) {
+    const bool ea = a.nodeChildExists(na, i), eb = b.nodeChildExists(nb, i);
+    if (ea != eb) return ::testing::AssertionFailure() << "child " << i << " of '" << path << "'";
+    if (!ea) continue;
+    path.push_back(static_cast<char>('0' + i));
+    auto r = sameSubtree(a, a.getNodeChild(na, i), b, b.getNodeChild(nb, i), path);
+    if (!r) return r;
+    path.pop_back();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult sameTree(const OccupancyMap& fast, const OccupancyMap& reference,
+                                    bool compare_files = false) {
+  const octomap::OcTree& a = *fast.octree();
+  const octomap::OcTree& b = *reference.octree();
+  if (a.size() != b.size() || a.getNumLeafNodes() != b.getNumLeafNodes()) {
+    return ::testing::AssertionFailure() << "sizes " << a.size() << " vs " << b.size();
+  }
+  if ((a.getRoot() == nullptr) != (b.getRoot() == nullptr)) {
+    return ::testing::AssertionFailure() << "one tree is empty";
+  }
+  if (a.getRoot() != nullptr) {
+    std::string path;
+    auto r = sameSubtree(a, a.getRoot(), b, b.getRoot(), path);
+    if (!r) return r;
+  }
+  if (compare_files) {
+    std::stringstream sa, sb;
+    a.writeBinaryConst(sa);
+    b.writeBinaryConst(sb);
+    if (sa.str() != sb.str()) return ::testing::AssertionFailure() << ".bt bytes differ";
+  }
+  return ::testing::AssertionSuccess() << a.size() << " nodes";
+}
+
+// A fast map and a reference map (OctoMap's own insertPointCloud) fed the same writes.
+struct MapPair {
+  OccupancyMap fast, reference;
+  explicit MapPair(const MapConfig& c, const Vec3& frame = Vec3::Zero())
+      : fast(c, frame), reference(c, frame) {
+    reference.setFastInsert(false);
+  }
+  void insertScan(const std::vector<Vec3>& pts, const Vec3& origin, bool update_inner) {
+    fast.insertScan(pts, origin, update_inner);
+    reference.insertScan(pts, origin, update_inner);
+  }
+  void setCells(const std::vector<Vec3>& pts, CellState state, bool update_inner) {
+    fast.setCells(pts, state, update_inner);
+    reference.setCells(pts, state, update_inner);
+  }
+  void footprint(const Vec3& sensor, bool update_inner) {
+    insertRobotFootprint(fast, RobotConfig(), sensor, update_inner);
+    insertRobotFootprint(reference, RobotConfig(), sensor, update_inner);
+  }
+};
+
+// Simulated VLP-16 scans of the railing room along a slow drive (5 scans per second, 0.1 m per
+// scan; every fifth scan repeats the previous pose), made once per test process.
+const std::vector<sensor::Scan>& railingRoomScans() {
+  static const std::vector<sensor::Scan> scans = [] {
+    const world::GroundTruth truth =
+        config::loadWorld(std::string(GG_CONFIGS_DIR) + "/worlds/railing_room.yaml");
+    const sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());
+    const OccupancyMap frame{MapConfig()};
+    std::vector<sensor::Scan> out(14);
+    for (int i = 0; i < 14; ++i) {
+      const int step = i % 5 == 4 ? i - 1 : i;
+      const Vec3 sensor =
+          standingSensorPosition(frame, RobotConfig(), 4.0 + 0.1 * step, 6.0 + 0.05 * step, 0.0);
+      lidar.scan(sensor, 1.57 + 0.02 * step, out[i]);
+    }
+    return out;
+  }();
+  return scans;
+}
+
+// Inserts the railing room scans, shifted by `world_shift`, with the robot's footprint written
+// after every scan as the exploration loop does and cells forced to every state now and then:
+// some on the scan's endpoints and rays, so that remembered voxels are overwritten.
+void driveRailingRoom(MapPair& maps, const Vec3& world_shift) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  const std::vector<sensor::Scan>& scans = railingRoomScans();
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    std::vector<Vec3> points = scans[i].points;
+    for (Vec3& p : points) p += world_shift;
+    const Vec3 sensor = scans[i].origin + world_shift;
+    const bool inner = i % 4 == 3;
+    maps.insertScan(points, sensor, inner);
+    maps.footprint(sensor, inner);
+    if (i % 4 == 1) {
+      std::vector<Vec3> pts;
+      for (std::size_t k = i; k < points.size() && pts.size() < 60; k += 97) {
+        if ((points[k] - sensor).norm() < 10.0) pts.push_back(points[k]);  // hits seen again
+      }
+      for (int k = 0; k < 60; ++k) pts.push_back(sensor + Vec3(u(rng), u(rng), 0.3 * u(rng)));
+      const CellState states[] = {CellState::kOccupied, CellState::kFree, CellState::kUnknown};
+      maps.setCells(pts, states[(i / 4) % 3], i % 2 == 0);
+    }
+    if (i % 3 == 2) {
+      ASSERT_TRUE(sameTree(maps.fast, maps.reference)) << "after scan " << i;
+    }
+  }
+  maps.fast.updateInner();
+  maps.reference.updateInner();
+  EXPECT_TRUE(sameTree(maps.fast, maps.reference, /*compare_files=*/true));
+}
+
+TEST(OccupancyMapFastInsertTest, RailingRoomScansGiveTheReferenceTree) {
+  MapPair maps{MapConfig()};
+  driveRailingRoom(maps, Vec3::Zero());
+}
+
+TEST(OccupancyMapFastInsertTest, FarFrameScansGiveTheReferenceTree) {
+  const Vec3 far(12000.0, -9000.0, 30.0);
+  MapPair maps{MapConfig(), chooseFrameOrigin(Aabb{far, far + Vec3(21, 21, 3)}, MapConfig())};
+  ASSERT_FALSE(maps.fast.frameOrigin().isZero());
+  driveRailingRoom(maps, far);
+}
+
+// Random scans: hits and misses, points on voxel faces, duplicates, points in the sensor's own
+// voxel, ranges around the insertion range, far points whose keys wrap, repeated origins, and
+// pruned free and occupied regions in the tree.
+TEST(OccupancyMapFastInsertTest, RandomScansGiveTheReferenceTree) {
+  MapConfig c;
+  c.max_range = 4.5;
+  MapPair maps{c};
+  // A free room over an occupied floor, pruned into large nodes that the scans expand.
+  for (OccupancyMap* m : {&maps.fast, &maps.reference}) {
+    test::fillBox(*m, Vec3(-2.4, -2.4, -1.2), Vec3(2.4, 2.4, 1.2), CellState::kFree);
+    test::fillBox(*m, Vec3(-4.8, -4.8, -2.4), Vec3(4.8, 4.8, -1.2), CellState::kOccupied);
+  }
+  for (OccupancyMap* m : {&maps.fast, &maps.reference}) {
+    m->octree()->prune();  // an external write: the documented contract applies
+    m->invalidateCache();
+  }
+  ASSERT_TRUE(sameTree(maps.fast, maps.reference));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), dist(0.0, 6.0);
+  Vec3 origin(0.15, 0.15, 0.15);
+  for (int scan = 0; scan < 40; ++scan) {
+    if (scan % 3 != 0) origin += Vec3(0.3 * unit(rng), 0.3 * unit(rng), 0.1 * unit(rng));
+    std::vector<Vec3> pts;
+    for (int k = 0; k < 800; ++k) {
+      Vec3 d(unit(rng), unit(rng), 0.5 * unit(rng));
+      Vec3 p = origin + dist(rng) * d.normalized();
+      if (k % 7 == 0) p = (p / c.resolution).array().round().matrix() * c.resolution;
+      if (k % 11 == 0) p.x() = origin.x() + c.max_range;  // near the range cut
+      if (k % 13 == 0 && !pts.empty()) p = pts.back();
+      if (k % 101 == 0) p = origin;
+      pts.push_back(p);
+    }
+    pts.push_back(origin + Vec3(21000.0, 0.0, 0.0));  // beyond the key range: the key wraps
+    maps.insertScan(pts, origin, scan % 2 == 0);
+    if (scan % 8 == 4) {
+      maps.setCells({pts[3], pts[5], origin}, CellState::kOccupied, false);
+      maps.setCells({pts[7], pts[9]}, CellState::kUnknown, false);
+    }
+    ASSERT_TRUE(sameTree(maps.fast, maps.reference)) << "after scan " << scan;
+  }
+  EXPECT_TRUE(sameTree(maps.fast, maps.reference, /*compare_files=*/true));
+}
+
+TEST(OccupancyMapFastInsertTest, CopiesAndExternalWritesStayExact) {
+  MapPair maps{MapConfig()};
+  const std::vector<Vec3> ray = {Vec3(3.15, 0.15, 0.75)};
+  const Vec3 origin(0.15, 0.15, 0.75);
+  for (int i = 0; i < 6; ++i) maps.insertScan(ray, origin, true);  // clamps the ray's voxels
+  // A copy shares the tree and the remembered voxels, so writes through it are seen.
+  OccupancyMap copy = maps.fast;
+  copy.setCells({Vec3(1.5, 0.15, 0.75)}, CellState::kOccupied);
+  maps.reference.setCells({Vec3(1.5, 0.15, 0.75)}, CellState::kOccupied);
+  maps.insertScan(ray, origin, true);
+  EXPECT_TRUE(sameTree(maps.fast, maps.reference));
+  // A value-only write to octree() needs invalidateCache().
+  for (OccupancyMap* m : {&maps.fast, &maps.reference}) {
+    m->octree()->setNodeValue(octomap::point3d(2.1F, 0.15F, 0.75F), 0.0F, true);
+    m->invalidateCache();
+  }
+  maps.insertScan(ray, origin, true);
+  EXPECT_TRUE(sameTree(maps.fast, maps.reference));
+  // A write to octree() that changes the node count is detected even without the call.
+  for (OccupancyMap* m : {&maps.fast, &maps.reference}) {
+    m->octree()->deleteNode(octomap::point3d(2.4F, 0.15F, 0.75F));
+  }
+  maps.insertScan(ray, origin, true);
+  EXPECT_TRUE(sameTree(maps.fast, maps.reference));
 }
 
 }  // namespace

@@ -14,6 +14,10 @@
 
 namespace gg::map {
 
+namespace detail {
+class ScanIntegrator;
+}  // namespace detail
+
 /// Known volume inside a box, split by state (m^3).
 struct KnownVolume {
   double free = 0.0;
@@ -32,8 +36,12 @@ struct KnownVolume {
 /// helpers are in the map frame. Code that walks the octree converts with toLocal()/toWorld().
 ///
 /// The octree is held in a shared_ptr so that FCL can share it without copying (see
-/// RobotCollision). Thread safety: const queries may run concurrently with each other, never with
-/// a write (OctoMap's writes are not thread safe).
+/// RobotCollision). insertScan() remembers which voxels are clamped free or occupied, where
+/// further misses or hits change nothing; code that writes octree() directly must call
+/// invalidateCache() afterwards (copies of a map share the tree and this memory).
+///
+/// Thread safety: const queries may run concurrently with each other, never with a write
+/// (OctoMap's writes are not thread safe).
 class OccupancyMap {
  public:
   using Config = MapConfig;
@@ -49,7 +57,7 @@ class OccupancyMap {
 
   const MapConfig& config() const { return config_; }
   double resolution() const { return config_.resolution; }
-  /// The octree, in the map frame (see the class comment).
+  /// The octree, in the map frame (see the class comment). Writers must call invalidateCache().
   const std::shared_ptr<octomap::OcTree>& octree() const { return tree_; }
 
   /// World position of the map frame's origin (a multiple of the resolution).
@@ -66,14 +74,25 @@ class OccupancyMap {
   /// definition of ground height shared by classifier, footprint, sensor placement and start).
   double groundLevel(double surface_z) const;
 
-  /// Integrates one scan (world-frame points, sensor origin). Points farther than max_range
-  /// carve free space up to max_range and mark nothing occupied, so a simulated LiDAR reports a
-  /// miss as a point beyond max_range. Inner nodes are updated before returning unless
-  /// `update_inner` is false: cellState() (leaf lookups) is then exact at once, but FCL, which
-  /// prunes its descent on inner values, needs updateInner() before the next collision query.
-  /// An exploration loop defers it over the scans between two plans (a whole-tree pass per scan
-  /// was its largest cost).
+  /// Integrates one scan (world-frame points, sensor origin), with exactly the result of
+  /// OctoMap's insertPointCloud(cloud, origin, max_range, lazy_eval, discretize), only faster
+  /// (see setFastInsert). Points farther than max_range carve free space up to max_range and
+  /// mark nothing occupied, so a simulated LiDAR reports a miss as a point beyond max_range. Inner
+  /// nodes are updated before returning unless `update_inner` is false: cellState() (leaf lookups)
+  /// is then exact at once, but FCL, which prunes its descent on inner values, needs updateInner()
+  /// before the next collision query. An exploration loop defers it over the scans between two
+  /// plans (a whole-tree pass per scan was its largest cost).
   void insertScan(const std::vector<Vec3>& points, const Vec3& origin, bool update_inner = true);
+  /// Chooses how insertScan() integrates: the fast path (default) or OctoMap's own
+  /// insertPointCloud(cloud, origin, max_range, lazy_eval, discretize), the reference that the
+  /// fast path reproduces bit for bit (same nodes, same log-odds) and is tested against.
+  void setFastInsert(bool enabled) { fast_insert_ = enabled; }
+  bool fastInsert() const { return fast_insert_; }
+  /// Forgets which voxels insertScan() knows to be clamped; required after any write to the
+  /// octree that does not go through this class. Writes that change the tree's node count or
+  /// probability parameters are also detected, but value-only writes are not.
+  void invalidateCache();
+
   /// Refreshes the inner nodes after insertScan(..., false); cheap when nothing is pending.
   void updateInner();
   /// True while scans inserted without the inner update are pending.
@@ -107,7 +126,10 @@ class OccupancyMap {
   MapConfig config_;
   Vec3 origin_ = Vec3::Zero();
   std::shared_ptr<octomap::OcTree> tree_;
-  octomap::Pointcloud scratch_;  // reused by insertScan so that scans do not allocate
+  octomap::Pointcloud scratch_;  // reused by the reference insertion so that it does not allocate
+  // The fast insertion's tables and clamped-voxel memory, shared by copies as the tree is.
+  std::shared_ptr<detail::ScanIntegrator> integrator_;
+  bool fast_insert_ = true;
   std::uint64_t revision_ = 0;
   bool inner_pending_ = false;
 };
