@@ -96,9 +96,11 @@ double graphReach(const world::GroundTruth& truth, const world::FloorAnalysis& f
   if (floor.reachable_cells == 0 || !(radius > 0.0)) return 0.0;
   // Node grounds bucketed by x/y cells of `radius`, so each column looks at 3 x 3 buckets.
   std::unordered_map<std::int64_t, std::vector<Vec3>> buckets;
+  // Packed in unsigned arithmetic: cell indices are negative left of and below the origin.
   const auto key = [radius](double x, double y) {
-    return (static_cast<std::int64_t>(std::floor(x / radius)) << 32) ^
-           (static_cast<std::int64_t>(std::floor(y / radius)) & 0xffffffff);
+    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / radius)));
+    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(y / radius)));
+    return static_cast<std::int64_t>((ix << 32) ^ (iy & 0xffffffffu));
   };
   for (const Vec3& n : nodes) {
     buckets[key(n.x(), n.y())].push_back(n - Vec3(0.0, 0.0, sensor_height));
