@@ -129,6 +129,32 @@ void BM_InsertScanKnownSpace(benchmark::State& state) {
 }
 BENCHMARK(BM_InsertScanKnownSpace)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The inner-node refresh after the ten scans between two plans, in the map that the drive has
+// made: range(0) OctoMap's whole-tree updateInnerOccupancy() (the reference), range(1)
+// OccupancyMap::updateInner(), which refreshes only the ancestors of the written voxels.
+void BM_UpdateInnerAfterTenScans(benchmark::State& state) {
+  const std::vector<sensor::Scan>& scans = driveScans();
+  map::OccupancyMap m{map::MapConfig()};
+  for (const sensor::Scan& scan : scans) m.insertScan(scan.points, scan.origin, false);
+  m.updateInner();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int k = 0; k < 10; ++k) {
+      const sensor::Scan& scan = scans[i++ % scans.size()];
+      m.insertScan(scan.points, scan.origin, false);
+    }
+    state.ResumeTiming();
+    if (state.range(0) == 0) {
+      m.octree()->updateInnerOccupancy();
+    } else {
+      m.updateInner();
+    }
+  }
+  state.counters["nodes"] = static_cast<double>(m.octree()->size());
+}
+BENCHMARK(BM_UpdateInnerAfterTenScans)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -57,9 +57,13 @@ OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : 
   tree_ = std::make_shared<octomap::OcTree>(res);
   applyConfig(*tree_, config_);
   integrator_ = std::make_shared<detail::ScanIntegrator>();
+  inner_ = std::make_shared<detail::InnerUpdater>();
 }
 
-void OccupancyMap::invalidateCache() { integrator_->clear(); }
+void OccupancyMap::invalidateCache() {
+  integrator_->clear();
+  inner_->noteAll();
+}
 
 double OccupancyMap::addressableHalfExtent() const {
   // One cell of margin keeps float rounding at the range's edge out of the checked conversion.
@@ -143,7 +147,7 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
   const octomap::point3d o(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
                            static_cast<float>(lo.z()));
   if (fast_insert_ && detail::ScanIntegrator::supports(*tree_)) {
-    integrator_->insert(*tree_, points, origin_, o, config_.max_range);
+    integrator_->insert(*tree_, points, origin_, o, config_.max_range, *inner_);
   } else {
     octomap::Pointcloud& cloud = scratch_;
     cloud.clear();
@@ -155,19 +159,20 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
     // Lazy evaluation with discretisation is 1.6-2x faster; inner nodes must then be refreshed,
     // or FCL, which prunes its descent on inner values, would not see the new obstacles.
     tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true, /*discretize=*/true);
-    // The integrator has not seen these writes, so what it remembers may be stale.
+    // The integrator has not seen these writes, so what it remembers may be stale, and the
+    // written keys are not known: the next inner refresh is a whole-tree pass.
     integrator_->clear();
+    inner_->noteAll();
   }
-  inner_pending_ = true;
   if (update_inner) updateInner();
   ++revision_;
 }
 
 void OccupancyMap::updateInner() {
-  if (!inner_pending_) return;
-  tree_->updateInnerOccupancy();
-  inner_pending_ = false;
+  if (inner_->pending()) inner_->apply(*tree_);
 }
+
+bool OccupancyMap::innerPending() const { return inner_->pending(); }
 
 void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bool update_inner) {
   integrator_->beginWrites(*tree_);
@@ -182,11 +187,13 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
                                                     : tree_->getClampingThresMinLog();
       tree_->setNodeValue(key, v, /*lazy_eval=*/true);
     }
+    // deleteNode() refreshes the ancestors itself; noting the key as well costs one more refresh.
+    inner_->note(key);
     // Each write changes only this key's voxel (see ScanIntegrator), so the rest stays exact.
     integrator_->noteSet(key, state);
   }
   integrator_->noteWritesDone(*tree_);
-  inner_pending_ = true;
+  inner_->noteWritesDone(*tree_);
   if (update_inner) updateInner();
   ++revision_;
 }

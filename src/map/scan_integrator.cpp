@@ -247,7 +247,7 @@ const octomap::OcTreeNode* ScanIntegrator::update(octomap::OcTree& tree,
 
 void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& points_world,
                             const Vec3& frame_origin, const octomap::point3d& origin,
-                            double max_range) {
+                            double max_range, InnerUpdater& written) {
   beginWrites(tree);
   // A stamp of zero marks never-used slots and blocks, so the generation skips it on wrapping.
   if (++generation_ == 0) {
@@ -307,6 +307,7 @@ void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& poin
   const float clamp_max = tree.getClampingThresMaxLog();
   for (const octomap::OcTreeKey& k : misses_) {
     if (isOccupiedEndpoint(packKey(k))) continue;  // OctoMap prefers hits over misses
+    written.note(k);
     const octomap::OcTreeNode* node = update(tree, k, /*hit=*/false);
     Block& b = block(k);
     b.occ[wordOf(k)] &= ~bitOf(k);
@@ -316,11 +317,13 @@ void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& poin
     Block& b = block(k);
     // A hit on a clamped-occupied voxel is a no-op in OctoMap (updateNode's early abort).
     if ((b.occ[wordOf(k)] & bitOf(k)) != 0) continue;
+    written.note(k);
     const octomap::OcTreeNode* node = update(tree, k, /*hit=*/true);
     b.free[wordOf(k)] &= ~bitOf(k);
     if (node != nullptr && node->getLogOdds() >= clamp_max) b.occ[wordOf(k)] |= bitOf(k);
   }
   noteWritesDone(tree);
+  written.noteWritesDone(tree);
 }
 
 void ScanIntegrator::noteSet(const octomap::OcTreeKey& key, CellState state) {

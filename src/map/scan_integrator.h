@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "inner_updater.h"
 #include <octomap/OcTree.h>
 
 #include "gg/common/cell_state.h"
@@ -49,9 +50,10 @@ class ScanIntegrator {
 
   /// Inserts world points with the sensor at `origin_local` (map frame), converting each point
   /// to the map frame as `world - frame_origin` in double and then to float, as OccupancyMap's
-  /// OctoMap path does.
+  /// OctoMap path does. Every key the insertion writes (lazily) is reported to `written`.
   void insert(octomap::OcTree& tree, const std::vector<Vec3>& points_world,
-              const Vec3& frame_origin, const octomap::point3d& origin_local, double max_range);
+              const Vec3& frame_origin, const octomap::point3d& origin_local, double max_range,
+              InnerUpdater& written);
 
   /// Drops the remembered states when the guard of the class comment fails; call it before
   /// writes that are reported with noteSet().

@@ -263,6 +263,40 @@ TEST(OccupancyMapFastInsertTest, RandomScansGiveTheReferenceTree) {
   EXPECT_TRUE(sameTree(maps.fast, maps.reference, /*compare_files=*/true));
 }
 
+// updateInner() refreshes only the ancestors of the voxels written since the last refresh; the
+// result must be OctoMap's whole-tree pass on the same leaves, node for node. Checked after runs
+// of scans, footprints and forced cells without refresh, as the exploration loop writes.
+TEST(OccupancyMapInnerTest, IncrementalRefreshEqualsTheWholeTreePass) {
+  OccupancyMap map{MapConfig()};
+  const std::vector<sensor::Scan>& scans = railingRoomScans();
+  const auto checkAgainstWholePass = [&map](const char* when, std::size_t i) {
+    map.updateInner();
+    EXPECT_FALSE(map.innerPending());
+    octomap::OcTree whole(*map.octree());
+    whole.updateInnerOccupancy();
+    std::string path;
+    ASSERT_NE(map.octree()->getRoot(), nullptr);
+    EXPECT_TRUE(sameSubtree(*map.octree(), map.octree()->getRoot(), whole, whole.getRoot(), path))
+        << when << " " << i;
+  };
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    map.insertScan(scans[i].points, scans[i].origin, /*update_inner=*/false);
+    insertRobotFootprint(map, RobotConfig(), scans[i].origin, /*update_inner=*/false);
+    EXPECT_TRUE(map.innerPending());
+    if (i % 5 == 2) {
+      const Vec3 o = scans[i].origin;
+      map.setCells({o + Vec3(1.0, 0.0, 0.0), o + Vec3(0.0, 2.0, 0.3)}, CellState::kOccupied, false);
+      map.setCells({o + Vec3(2.0, 1.0, 0.0)}, CellState::kUnknown, false);
+    }
+    if (i % 3 == 1) checkAgainstWholePass("after scan", i);
+  }
+  // After an external write the whole-tree pass is the fallback.
+  map.octree()->setNodeValue(octomap::point3d(4.05F, 6.05F, 0.75F), 3.0F, /*lazy_eval=*/true);
+  map.invalidateCache();
+  EXPECT_TRUE(map.innerPending());
+  checkAgainstWholePass("after an external write", 0);
+}
+
 TEST(OccupancyMapFastInsertTest, CopiesAndExternalWritesStayExact) {
   MapPair maps{MapConfig()};
   const std::vector<Vec3> ray = {Vec3(3.15, 0.15, 0.75)};

@@ -15,6 +15,7 @@
 namespace gg::map {
 
 namespace detail {
+class InnerUpdater;
 class ScanIntegrator;
 }  // namespace detail
 
@@ -88,15 +89,19 @@ class OccupancyMap {
   /// fast path reproduces bit for bit (same nodes, same log-odds) and is tested against.
   void setFastInsert(bool enabled) { fast_insert_ = enabled; }
   bool fastInsert() const { return fast_insert_; }
-  /// Forgets which voxels insertScan() knows to be clamped; required after any write to the
-  /// octree that does not go through this class. Writes that change the tree's node count or
-  /// probability parameters are also detected, but value-only writes are not.
+  /// Forgets which voxels insertScan() knows to be clamped and which ones updateInner() must
+  /// refresh (the next refresh is a whole-tree pass); required after any write to the octree that
+  /// does not go through this class. Writes that change the tree's node count or probability
+  /// parameters are also detected, but value-only writes are not.
   void invalidateCache();
 
-  /// Refreshes the inner nodes after insertScan(..., false); cheap when nothing is pending.
+  /// Refreshes the inner nodes after insertScan(..., false) or setCells(..., false): only the
+  /// ancestors of the voxels written since the last refresh, with exactly the values of OctoMap's
+  /// whole-tree updateInnerOccupancy() (which it falls back to after invalidateCache()). Cheap
+  /// when nothing is pending.
   void updateInner();
-  /// True while scans inserted without the inner update are pending.
-  bool innerPending() const { return inner_pending_; }
+  /// True while writes without the inner update are pending.
+  bool innerPending() const;
 
   /// Forces cells to a state (kUnknown deletes them); used for ground contact and tests.
   /// `update_inner` as for insertScan().
@@ -129,9 +134,10 @@ class OccupancyMap {
   octomap::Pointcloud scratch_;  // reused by the reference insertion so that it does not allocate
   // The fast insertion's tables and clamped-voxel memory, shared by copies as the tree is.
   std::shared_ptr<detail::ScanIntegrator> integrator_;
+  // The voxels written since the last inner refresh, shared by copies as the tree is.
+  std::shared_ptr<detail::InnerUpdater> inner_;
   bool fast_insert_ = true;
   std::uint64_t revision_ = 0;
-  bool inner_pending_ = false;
 };
 
 /// Writes an octree whose coordinates are world minus `frame_origin` as a .bt file (temporary
