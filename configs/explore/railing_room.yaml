@@ -1,6 +1,7 @@
 # Exploration of the railing room (configs/worlds/railing_room.yaml) with DSVP's indoor
 # settings on graphgain's defaults. Every section is optional; the values written here are the
-# defaults, so that this file documents them (the keys are checked strictly).
+# defaults, so that this file documents them (the keys are checked strictly), except where a
+# comment says why an exploration config departs from the library default.
 world: ../worlds/railing_room.yaml
 seed: 1
 shadow_gain: false
@@ -33,6 +34,18 @@ planner:            # ExplorationRRG (declareParam names); the window follows ga
   min_new_nodes_with_gain: 120
 gain:
   method: graph     # graph | unknown
+  ranking:          # DSVP's exploration gain (DualStateGraph::getGain)
+    min_gain_range_m: 3.0
+    direction_coeff: 0.2
+    degressive_coeff: 0.3
+    surround_range_m: 4.0
+    dtw_log_floor: 1.0
+    # DSVP's node-density bonus exp(density_coeff * N) is off in every exploration config: the
+    # RRG keeps 300-400 nodes in the window (DSVP caps its graph near 120), so in a room already
+    # explored N reaches ~80 and e^8 outweighs any volumetric gain, and the robot lingered there
+    # (default world, seed 2: 3.9 % observed after 400 s with it, 33.3 % without). The official
+    # Graph Gain code comments the term out as well. The library default stays DSVP's 0.1.
+    density_coeff: 0.0
   range_m: 5.0
   min_effective_gain: 10.0
   window_half_extent_m: [15.0, 15.0, 5.0]
@@ -44,6 +57,8 @@ loop:
   max_speed_mps: 2.0
   max_yaw_rate_dps: 90.0
   control_dt_s: 0.05
+  turn_in_place_deg: 5.0
+  waypoint_tolerance_m: 0.1
   replan_period_s: 2.0
   no_gain_windows: 2
   clean_radius_m: 3.0

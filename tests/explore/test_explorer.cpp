@@ -124,6 +124,8 @@ TEST(ExploreConfigs, EveryShippedConfigLoads) {
     EXPECT_FALSE(f.world.empty());
     EXPECT_EQ(f.config.robot.unobserved_floor, map::RobotConfig::UnobservedFloor::kAssumeLevel);
     EXPECT_EQ(f.config.planner_params.at("window_half_x"), "15");
+    // The density bonus is off in exploration (see the configs' comment).
+    EXPECT_EQ(f.config.gain.ranking.density_coeff, 0.0);
   }
 }
 

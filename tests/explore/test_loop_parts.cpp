@@ -52,10 +52,11 @@ TEST_F(RobotDriverTest, TurnsInPlaceAtTheTurnRateLimitBeforeDriving) {
     ASSERT_EQ(driver.step(pose, loop_.control_dt_s, &distance), StepResult::kMoved);
     if (distance == 0.0) ++turning;
   }
-  // 90 deg/s, 4.5 deg per step: the error falls to the 20 degree limit after 16 steps (72 deg);
-  // the 16th step's turn brings it to 18 deg, so the robot advances from that step on.
-  EXPECT_EQ(turning, 15);
-  EXPECT_NEAR(pose.yaw, 16 * 4.5 * kPi / 180.0, 1e-9);
+  // 90 deg/s, 4.5 deg per step: the 19th step's turn brings the error to 4.5 deg, within the
+  // 5 degree limit, so the robot advances from that step on.
+  ASSERT_EQ(loop_.turn_in_place_deg, 5.0);
+  EXPECT_EQ(turning, 18);
+  EXPECT_NEAR(pose.yaw, 19 * 4.5 * kPi / 180.0, 1e-9);
 }
 
 TEST_F(RobotDriverTest, ABlockedStepIsNotTakenAndIsReported) {

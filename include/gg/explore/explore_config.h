@@ -19,8 +19,11 @@ struct LoopConfig {
   double max_yaw_rate_dps = 90.0;
   /// Simulated time step of the robot's motion; every step is checked against the ground truth.
   double control_dt_s = 0.05;
-  /// The robot turns in place while the heading error exceeds this, else drives and steers.
-  double turn_in_place_deg = 20.0;
+  /// The robot turns in place while the heading error exceeds this, else drives and steers. The
+  /// planner validates straight edges, so the robot keeps to them: with 20 degrees its arcs cut
+  /// corners by a few centimetres and grazed the 0.4 m steps it had planned alongside (railing
+  /// room, seed 3: one collision, none at 5 degrees).
+  double turn_in_place_deg = 5.0;
   /// A waypoint counts as reached within this distance (m).
   double waypoint_tolerance_m = 0.1;
   /// At every scan the robot checks this much of its path ahead against its map (the classifier's
