@@ -42,8 +42,8 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
           voxelOf(map, Vec3(xy.x(), xy.y(), ground + robot.sensor_height), &centre);
       const auto [si, s_new] =
           sensor_index.try_emplace(s, static_cast<std::uint32_t>(sensor_probes_.size()));
-      if (s_new) sensor_probes_.push_back({centre, 0.0});
-      sensor_probes_[si->second].area_m2 += column_area_m2_;
+      if (s_new) sensor_probes_.push_back({centre, 0});
+      ++sensor_probes_[si->second].columns;
       const std::uint64_t f = voxelOf(map, Vec3(xy.x(), xy.y(), ground - 0.5 * res), &centre);
       const auto [fi, f_new] =
           floor_index.try_emplace(f, static_cast<std::uint32_t>(floor_probes_.size()));
@@ -52,6 +52,7 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
     }
   }
   driven_.assign(floor_probe_.size(), 0);
+  sensor_known_.assign(sensor_probes_.size(), 0);
   floor_known_.assign(floor_probes_.size(), 0);
 }
 
@@ -75,11 +76,23 @@ void CoverageMeter::markDrivenOver(const Vec3& p) {
 Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
   Coverage out;
   out.reachable_m2 = column_area_m2_ * static_cast<double>(floor_probe_.size());
-  for (const Probe& s : sensor_probes_) {
-    if (map.cellState(s.point) != CellState::kUnknown) out.observed_m2 += s.area_m2;
+  if (&map != measured_ || map.forgetRevision() != forget_revision_) {
+    std::fill(sensor_known_.begin(), sensor_known_.end(), 0);
+    std::fill(floor_known_.begin(), floor_known_.end(), 0);
+    observed_columns_ = 0;
+    measured_ = &map;
+    forget_revision_ = map.forgetRevision();
   }
+  for (std::size_t k = 0; k < sensor_probes_.size(); ++k) {
+    if (sensor_known_[k] == 0 && map.cellState(sensor_probes_[k].point) != CellState::kUnknown) {
+      sensor_known_[k] = 1;
+      observed_columns_ += sensor_probes_[k].columns;
+    }
+  }
+  out.observed_m2 = column_area_m2_ * static_cast<double>(observed_columns_);
   for (std::size_t k = 0; k < floor_probes_.size(); ++k) {
-    floor_known_[k] = map.cellState(floor_probes_[k]) != CellState::kUnknown;
+    if (floor_known_[k] == 0)
+      floor_known_[k] = map.cellState(floor_probes_[k]) != CellState::kUnknown;
   }
   std::size_t floor_columns = 0;
   for (std::size_t c = 0; c < floor_probe_.size(); ++c) {

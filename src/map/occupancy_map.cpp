@@ -63,6 +63,7 @@ OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : 
 void OccupancyMap::invalidateCache() {
   integrator_->clear();
   inner_->noteAll();
+  ++forget_revision_;
 }
 
 double OccupancyMap::addressableHalfExtent() const {
@@ -194,6 +195,7 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
   }
   integrator_->noteWritesDone(*tree_);
   inner_->noteWritesDone(*tree_);
+  if (state == CellState::kUnknown) ++forget_revision_;
   if (update_inner) updateInner();
   ++revision_;
 }

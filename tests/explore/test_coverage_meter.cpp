@@ -54,6 +54,35 @@ TEST_F(CoverageMeterTest, HalfKnownRoomIsCountedByMapVoxel) {
   EXPECT_NEAR(c.floor_m2, 48 * 94 * 0.01, 1e-9);
 }
 
+// measure() re-queries only the voxels unknown last time; a meter used all along must agree
+// with a fresh one as the map grows, and after voxels are forgotten (setCells(kUnknown)).
+TEST_F(CoverageMeterTest, RepeatedMeasuresAgreeWithAFreshMeter) {
+  const auto fresh = [this] { return CoverageMeter(truth_, floor_, robot_, map_).measure(map_); };
+  EXPECT_EQ(meter_.measure(map_).observed_m2, 0.0);
+  Aabb half = truth_.bounds();
+  half.max.x() = 5.0;
+  world::observeGroundTruth(truth_, half, map_);
+  EXPECT_NEAR(meter_.measure(map_).observed_m2, 48 * 94 * 0.01, 1e-9);
+  world::observeGroundTruth(truth_, truth_.bounds(), map_);
+  Coverage c = meter_.measure(map_);
+  EXPECT_NEAR(c.observedFraction(), 1.0, 1e-12);
+  // Forget a band of the room at sensor and floor height: both figures drop.
+  std::vector<Vec3> band;
+  for (double x = 2.05; x < 4.0; x += 0.1) {
+    for (double y = 0.05; y < 10.0; y += 0.1) {
+      band.emplace_back(x, y, floor_.ground[floor_.index(50, 50)] + robot_.sensor_height);
+      band.emplace_back(x, y, floor_.ground[floor_.index(50, 50)] - 0.05);
+    }
+  }
+  map_.setCells(band, CellState::kUnknown);
+  c = meter_.measure(map_);
+  const Coverage f = fresh();
+  EXPECT_LT(c.observedFraction(), 0.9);
+  EXPECT_LT(c.floorFraction(), 0.9);
+  EXPECT_EQ(c.observed_m2, f.observed_m2);
+  EXPECT_EQ(c.floor_m2, f.floor_m2);
+}
+
 TEST_F(CoverageMeterTest, DrivingOverTheFloorCoversItsFootprint) {
   // Ground-truth columns within the 0.3 m footprint radius of (8, 5): 8 per quadrant.
   meter_.markDrivenOver(Vec3(8.0, 5.0, 0.75));

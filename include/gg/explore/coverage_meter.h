@@ -34,7 +34,10 @@ struct Coverage {
 /// that hold (x, y, groundLevel(ground) + sensor_height) and (x, y, groundLevel(ground) - res/2),
 /// with the map's quantised ground of ground_level.h. Columns that share a map voxel are grouped
 /// at construction, so measure() makes one octree query per distinct voxel and allocates
-/// nothing. The map's frame and resolution are fixed by the map given to the constructor.
+/// nothing. Successive measures of the same map query only the voxels that were unknown the
+/// last time, since a known voxel stays known until the map's forgetRevision() changes (then
+/// every voxel is queried again). The map's frame and resolution are fixed by the map given to
+/// the constructor.
 class CoverageMeter {
  public:
   /// @param[in] map the robot's map (its frame and resolution); measure() takes the map again.
@@ -48,15 +51,21 @@ class CoverageMeter {
 
  private:
   struct Probe {
-    Vec3 point;      // world coordinates of a map voxel centre
-    double area_m2;  // reachable area whose probe this is
+    Vec3 point;           // world coordinates of a map voxel centre
+    std::size_t columns;  // reachable columns whose probe this is
   };
   std::vector<Probe> sensor_probes_;
-  std::vector<Vec3> floor_probes_;                 // world coordinates of floor voxel centres
-  std::vector<std::uint32_t> floor_probe_;         // per reachable column: its floor probe
-  std::vector<std::uint8_t> driven_;               // per reachable column: driven over
-  std::vector<std::int32_t> column_of_;            // per ground-truth column: reachable index or -1
-  mutable std::vector<std::uint8_t> floor_known_;  // scratch of measure(), per floor probe
+  std::vector<Vec3> floor_probes_;          // world coordinates of floor voxel centres
+  std::vector<std::uint32_t> floor_probe_;  // per reachable column: its floor probe
+  std::vector<std::uint8_t> driven_;        // per reachable column: driven over
+  std::vector<std::int32_t> column_of_;     // per ground-truth column: reachable index or -1
+  // Probes known at the last measure(); a known voxel stays known until the map's
+  // forgetRevision() changes, so measure() queries only the others.
+  mutable std::vector<std::uint8_t> sensor_known_;  // per sensor probe
+  mutable std::vector<std::uint8_t> floor_known_;   // per floor probe
+  mutable std::size_t observed_columns_ = 0;        // columns of the known sensor probes
+  mutable std::uint64_t forget_revision_ = 0;
+  mutable const map::OccupancyMap* measured_ = nullptr;  // the map of the last measure()
   const world::DenseGrid* grid_ = nullptr;
   double column_area_m2_ = 0.0;
   double footprint_radius_ = 0.0;

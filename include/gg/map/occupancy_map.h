@@ -126,6 +126,10 @@ class OccupancyMap {
 
   /// Monotonic counter that changes on every write, for caches keyed on the map content.
   std::uint64_t revision() const { return revision_; }
+  /// Counter that changes whenever a known voxel may have become unknown: setCells(kUnknown) and
+  /// invalidateCache() (writes from outside). insertScan() never forgets a voxel, so a cache of
+  /// known voxels stays exact while this is unchanged.
+  std::uint64_t forgetRevision() const { return forget_revision_; }
 
  private:
   MapConfig config_;
@@ -138,6 +142,7 @@ class OccupancyMap {
   std::shared_ptr<detail::InnerUpdater> inner_;
   bool fast_insert_ = true;
   std::uint64_t revision_ = 0;
+  std::uint64_t forget_revision_ = 0;
 };
 
 /// Writes an octree whose coordinates are world minus `frame_origin` as a .bt file (temporary
