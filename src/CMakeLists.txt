@@ -36,11 +36,17 @@ gg_add_library(io
   PUBLIC_DEPS gg::common gg::world)
 
 # config is the only module that includes yaml-cpp.
+# bench: campaigns and OMPL's benchmark log format (no OMPL headers: the format is text).
+gg_add_library(bench
+  SOURCES bench/campaign.cpp bench/benchmark_log.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::common)
+
 gg_add_library(config
   SOURCES config/yaml_reader.cpp config/world_loader.cpp config/planner_loader.cpp
-          config/explore_loader.cpp
+          config/explore_loader.cpp config/campaign_loader.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
-  PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull gg::explore
+  PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull gg::explore gg::bench
   PRIVATE_DEPS yaml-cpp)
 
 if(GG_BUILD_TOOLS)
@@ -51,14 +57,18 @@ if(GG_BUILD_TOOLS)
   gg_set_target_properties(gg_plan_session)
   add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp
                            tools/plan_command.cpp tools/plan_picture.cpp tools/explore_command.cpp
-                           tools/explore_output.cpp)
+                           tools/explore_output.cpp tools/bench_command.cpp
+                           tools/campaign_runner.cpp tools/coverage_logs.cpp tools/spawn_process.cpp)
   target_link_libraries(graphgain PRIVATE gg_plan_session gg::config gg::io gg::sensor
-                                          gg::planners_gain gg::explore CLI11::CLI11)
+                                          gg::planners_gain gg::explore gg::bench CLI11::CLI11
+                                          yaml-cpp)
   # Where `graphgain explore` finds scripts/plot_exploration: the source tree, or the install.
   target_compile_definitions(graphgain PRIVATE
     GG_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
-    GG_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graphgain/scripts")
-  install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_exploration
+    GG_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graphgain/scripts"
+    GG_VERSION="${PROJECT_VERSION}" GG_OMPL_VERSION="${ompl_VERSION}")
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_exploration ${PROJECT_SOURCE_DIR}/scripts/report
+                   ${PROJECT_SOURCE_DIR}/scripts/slurm_campaign.sbatch
           DESTINATION ${CMAKE_INSTALL_DATADIR}/graphgain/scripts)
   gg_set_target_properties(graphgain)
   install(TARGETS graphgain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -39,6 +39,8 @@ Command addScanCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 /// `graphgain explore`: a whole exploration run (metrics, CSV data, map.bt, pictures).
 Command addExploreCommand(CLI::App& app);
+/// `graphgain bench explore|merge`: exploration campaigns, OMPL logs, coverage.db.
+Command addBenchCommand(CLI::App& app);
 
 }  // namespace gg::tools
 

@@ -1,4 +1,4 @@
-// graphgain: the command-line front end (world, scan, plan, explore; bench comes later).
+// graphgain: the command-line front end (world, scan, plan, explore, bench).
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   commands["scan"] = gg::tools::addScanCommand(app);
   commands["plan"] = gg::tools::addPlanCommand(app);
   commands["explore"] = gg::tools::addExploreCommand(app);
+  commands["bench"] = gg::tools::addBenchCommand(app);
   CLI11_PARSE(app, argc, argv);
   const std::string name = app.get_subcommands().front()->get_name();
   try {

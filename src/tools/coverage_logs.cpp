@@ -1,0 +1,244 @@
+#include "coverage_logs.h"
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "campaign_runner.h"
+#include "spawn_process.h"
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include "gg/common/error.h"
+#include "gg/config/explore_loader.h"
+
+namespace gg::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string plannerName(const std::string& method) {
+  return method == "graph" ? "geometric_GraphGain" : "geometric_UnknownGain";
+}
+
+std::string nowUtc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+  return buf;
+}
+
+std::string hostName() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof buf - 1) != 0 || buf[0] == '\0') return "UNKNOWN";
+  std::string h(buf);
+  for (char& ch : h) {
+    if (ch == ' ' || ch == '\t') ch = '_';
+  }
+  return h;
+}
+
+std::string cpuInfo() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  int cores = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      ++cores;
+      if (model.empty()) model = line.substr(line.find(':') + 2);
+    }
+  }
+  return model.empty() ? "unknown" : model + " (" + std::to_string(cores) + " logical cores)";
+}
+
+// A number of metrics.json (null: the empty value, SQL NULL).
+std::string real(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "";
+  return bench::formatReal(n.as<double>());
+}
+std::string integer(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "";
+  return std::to_string(n.as<long long>());
+}
+
+void addMetrics(const std::string& dir, bench::LogRun& run) {
+  const fs::path p = fs::path(dir) / "metrics.json";
+  if (!fs::exists(p)) return;
+  YAML::Node m;
+  try {
+    m = YAML::LoadFile(p.string());
+  } catch (const std::exception& e) {
+    throw InputError(p.string() + ": corrupt metrics (" + e.what() + ")");
+  }
+  auto& v = run.values;
+  v["completed BOOLEAN"] = m["completed"].as<bool>() ? "1" : "0";
+  v["termination_reason TEXT"] = m["termination_reason"].as<std::string>();
+  v["sim_time REAL"] = real(m["sim_time_s"]);
+  v["time_to_95 REAL"] = real(m["time_to_95_s"]);
+  v["time_to_99 REAL"] = real(m["time_to_99_s"]);
+  v["distance REAL"] = real(m["distance_m"]);
+  v["observed_coverage REAL"] = real(m["observed_coverage"]);
+  v["floor_coverage REAL"] = real(m["floor_coverage"]);
+  v["graph_reach REAL"] = real(m["graph_reach"]);
+  v["explored_volume REAL"] = real(m["explored_volume_m3"]);
+  v["collisions INTEGER"] = integer(m["collisions"]);
+  v["iterations INTEGER"] = integer(m["iterations"]);
+  v["global_relocations INTEGER"] = integer(m["global_relocations"]);
+  v["watchdog_relocations INTEGER"] = integer(m["watchdog_relocations"]);
+  const YAML::Node w = m["wall"];
+  v["sim_speed REAL"] = real(w["sim_speed"]);
+  v["scan_time REAL"] = real(w["scan_ms"]["mean"]);
+  v["tree_time REAL"] = real(w["tree_ms"]["mean"]);
+  // The deciding gain's hull + gain on the final tree of each iteration, and the other gain's on
+  // the same tree (--shadow-gain): their ratio is the paper's per-iteration gain-time figure.
+  v["gain_time REAL"] = real(w["final_gain_ms"]["mean"]);
+  v["shadow_gain_time REAL"] = real(w["shadow_gain_ms"]["mean"]);
+}
+
+void addProgress(const std::string& dir, double period, bench::LogRun& run) {
+  std::ifstream in(fs::path(dir) / "coverage.csv");
+  if (!in) return;
+  std::string line;
+  std::getline(in, line);  // header: t_s,observed,floor,explored_volume_m3,distance_m
+  double next = 0.0;
+  std::map<std::string, std::string> last;
+  bool last_taken = true;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string t, observed, floor, volume, distance;
+    if (!std::getline(row, t, ',') || !std::getline(row, observed, ',') ||
+        !std::getline(row, floor, ',') || !std::getline(row, volume, ',') ||
+        !std::getline(row, distance, ',')) {
+      throw InputError((fs::path(dir) / "coverage.csv").string() + ": malformed row '" + line +
+                       "'");
+    }
+    last = {{"time REAL", t},
+            {"observed_coverage REAL", observed},
+            {"explored_volume REAL", volume},
+            {"distance REAL", distance}};
+    last_taken = std::stod(t) + 1e-9 >= next;
+    if (!last_taken) continue;
+    next = std::stod(t) + period;
+    run.progress.push_back(last);
+  }
+  // The run's final state is always a sample, whatever the period.
+  if (!last_taken) run.progress.push_back(last);
+}
+
+}  // namespace
+
+std::string benchmarkVersion() {
+  return std::string("graphgain-") + GG_VERSION + "_ompl-" + GG_OMPL_VERSION;
+}
+
+CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
+                               const std::vector<std::string>& roots) {
+  CoverageLogs out;
+  const std::vector<bench::CampaignRun> runs = campaign.runs();
+  const std::vector<std::string> worlds = campaign.worlds();
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    const config::ExploreFile f = config::loadExploreFile(campaign.configs[w]);
+    bench::LogExperiment e;
+    e.name = worlds[w];
+    const double sim_cap = campaign.max_sim_time_s.value_or(f.config.loop.max_sim_time_s);
+    e.parameters["map_resolution REAL"] = bench::formatReal(f.config.map.resolution);
+    e.parameters["window_half_x REAL"] = bench::formatReal(f.config.gain.window_half_extent_m.x());
+    e.parameters["robot_radius REAL"] = bench::formatReal(f.config.robot.footprintRadius());
+    e.parameters["sensor_range REAL"] = bench::formatReal(f.config.sensor.max_range);
+    e.parameters["max_speed REAL"] = bench::formatReal(f.config.loop.max_speed_mps);
+    e.parameters["max_sim_time REAL"] = bench::formatReal(sim_cap);
+    e.host = hostName();
+    e.date = nowUtc();
+    e.setup = "graphgain exploration campaign '" + campaign.name +
+              "'\nconfig: " + campaign.configs[w] + "\nworld: " + f.world + "\n";
+    e.cpuinfo = cpuInfo();
+    e.max_time_s = campaign.timeout_s;
+    e.max_mem_mb = 0.0;
+    e.run_count = static_cast<int>(campaign.seeds.size());
+    for (const std::string& method : campaign.methods) {
+      bench::LogPlanner p;
+      p.name = plannerName(method);
+      p.common["gain.method"] = method;
+      p.common["campaign"] = campaign.name;
+      p.common["shadow_gain"] = campaign.shadow_gain ? "1" : "0";
+      p.has_progress = true;
+      for (const bench::CampaignRun& r : runs) {
+        if (r.world != worlds[w] || r.method != method) continue;
+        std::optional<RunRecord> rec;
+        std::string dir;
+        for (const std::string& root : roots) {
+          dir = (fs::path(root) / "runs" / r.id()).string();
+          rec = readRunRecord(dir);
+          if (rec) break;
+        }
+        if (!rec) {
+          out.missing.push_back(r.id());
+          continue;
+        }
+        bench::LogRun run;
+        run.values["status ENUM"] = std::to_string(static_cast<int>(rec->status));
+        run.values["solved BOOLEAN"] = rec->status == bench::RunStatus::kExact ? "1" : "0";
+        run.values["time REAL"] = bench::formatReal(rec->wall_s);
+        run.values["memory REAL"] = bench::formatReal(rec->max_rss_mb);
+        run.values["seed INTEGER"] = std::to_string(r.seed);
+        addMetrics(dir, run);
+        addProgress(dir, campaign.progress_period_s, run);
+        e.total_time_s += rec->wall_s;
+        p.runs.push_back(std::move(run));
+      }
+      e.planners.push_back(std::move(p));
+    }
+    out.experiments.push_back(std::move(e));
+  }
+  return out;
+}
+
+void writeCoverageDatabase(const CoverageLogs& logs, const std::string& out) {
+  const fs::path dir = fs::path(out) / "logs";
+  fs::create_directories(dir);
+  std::vector<std::string> files;
+  for (const bench::LogExperiment& e : logs.experiments) {
+    const fs::path p = dir / (e.name + ".log");
+    const fs::path tmp = dir / (e.name + ".log.tmp");
+    {
+      std::ofstream f(tmp);
+      writeBenchmarkLog(f, benchmarkVersion(), e);
+      if (!f) throw InputError(tmp.string() + ": cannot be written");
+    }
+    fs::rename(tmp, p);
+    files.push_back(p.string());
+  }
+  const std::string script = "/usr/bin/ompl_benchmark_statistics";
+  if (!fs::exists(script)) {
+    throw InputError(script +
+                     " not found (Debian package ompl-demos; scripts/setup installs it)"
+                     "; the logs are in " +
+                     dir.string());
+  }
+  const fs::path db = fs::path(out) / "coverage.db";
+  const fs::path tmp_db = fs::path(out) / "coverage.db.tmp";
+  fs::remove(tmp_db);
+  // Debian's interpreter: the script's own shebang, whatever python3 comes first on PATH.
+  std::vector<std::string> args{"/usr/bin/python3", script, "-d", tmp_db.string()};
+  args.insert(args.end(), files.begin(), files.end());
+  const pid_t pid = spawnProcess(std::move(args), (fs::path(out) / "coverage_db.log").string());
+  const bool started = pid > 0;
+  int status = -1;
+  if (started) waitpid(pid, &status, 0);
+  const bool ok = started && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!ok || !fs::exists(tmp_db)) {
+    fs::remove(tmp_db);
+    throw InputError("ompl_benchmark_statistics failed (see " +
+                     (fs::path(out) / "coverage_db.log").string() + "); the logs are kept");
+  }
+  fs::rename(tmp_db, db);
+}
+
+}  // namespace gg::tools

@@ -1,0 +1,41 @@
+#ifndef GG_TOOLS_COVERAGE_LOGS_H_
+#define GG_TOOLS_COVERAGE_LOGS_H_
+
+#include <string>
+#include <vector>
+
+#include "gg/bench/benchmark_log.h"
+#include "gg/bench/campaign.h"
+
+namespace gg::tools {
+
+/// The coverage benchmark of a campaign in OMPL's log form: one experiment per world, one
+/// planner per method, one run per seed.
+struct CoverageLogs {
+  std::vector<bench::LogExperiment> experiments;
+  std::vector<std::string> missing;  ///< Run ids without a record in any root.
+};
+
+/// Collects the recorded runs of `campaign` from the campaign directories `roots` (each with a
+/// `runs/` tree; the first root holding a run's record wins, so shard outputs merge). Run
+/// properties are the run's status, wall time and memory, and the figures of its metrics.json
+/// (absent for a run that left none, e.g. a crash: SQL NULL); progress properties are observed
+/// coverage, explored volume and distance over simulated time (the `time` column), every
+/// campaign.progress_period_s. Wall-clock figures are the `time`, `memory`, `sim_speed` and
+/// `*_time` (ms per iteration) columns; everything else is deterministic.
+/// @throws InputError for a corrupt record or metrics file.
+CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
+                               const std::vector<std::string>& roots);
+
+/// Writes `<out>/logs/<world>.log` for every experiment (temporary name + rename) and builds
+/// `<out>/coverage.db` from them with Debian's `ompl_benchmark_statistics` (ompl-demos) into a
+/// temporary file renamed on success. @throws InputError when the script is missing or fails
+/// (the logs are kept).
+void writeCoverageDatabase(const CoverageLogs& logs, const std::string& out);
+
+/// The first line's version: graphgain's and the OMPL package's, one word.
+std::string benchmarkVersion();
+
+}  // namespace gg::tools
+
+#endif  // GG_TOOLS_COVERAGE_LOGS_H_
