@@ -111,6 +111,7 @@ bool Explorer::Impl::sense(bool force) {
     const auto t0 = Clock::now();
     lidar->scan(sensor, pose.yaw, scan, t);
     map->insertScan(scan.points, scan.origin, /*update_inner=*/false);
+    if (!contacts.empty()) map->setCells(contacts, CellState::kOccupied, /*update_inner=*/false);
     scan_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     next_scan_t += lidar->scanPeriod();
     scanned = true;
@@ -138,6 +139,39 @@ bool Explorer::Impl::obstacleAhead() {
     from = to;
   }
   return false;
+}
+
+void Explorer::Impl::feelContact(const Vec2& at) {
+  // The robot learns from touching: the ground-truth voxels its body would meet at the refused
+  // position become occupied in its map, and the floor under it takes its true state (free
+  // below the ground of a pit), so the planner stops choosing the same motion. Without it a
+  // rail too thin for a LiDAR voxel, or a step in the blind zone, made the robot collide again
+  // at every iteration, without simulated time advancing.
+  const world::DenseGrid& g = truth.grid();
+  const double r = config.robot.footprintRadius();
+  const double res = g.resolution();
+  const double z_lo = pose.ground_z - config.robot.max_step - map->resolution();
+  const double z_hi = pose.ground_z + config.robot.ground_clearance + config.robot.body_height;
+  std::vector<Vec3> free, occupied;
+  for (double z = z_lo + 0.5 * res; z < z_hi; z += res) {
+    for (double y = at.y() - r; y <= at.y() + r; y += res) {
+      for (double x = at.x() - r; x <= at.x() + r; x += res) {
+        const auto l = g.localIndex(Vec3(x, y, z));
+        if (!l) continue;
+        const Vec3 c = g.cellCenter(*l);
+        if ((c.head<2>() - at).norm() > r + 0.5 * res) continue;
+        const CellState s = g.at(*l);
+        if (s == CellState::kOccupied && c.z() > pose.ground_z + config.robot.ground_clearance) {
+          occupied.push_back(c);
+        } else if (s == CellState::kFree && c.z() < pose.ground_z) {
+          free.push_back(c);
+        }
+      }
+    }
+  }
+  map->setCells(free, CellState::kFree, /*update_inner=*/false);
+  map->setCells(occupied, CellState::kOccupied, /*update_inner=*/false);
+  contacts.insert(contacts.end(), occupied.begin(), occupied.end());
 }
 
 void Explorer::Impl::sampleCoverage() {
@@ -207,8 +241,9 @@ Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
       // The ground truth does not allow the step: a collision, reported and never hidden. The
       // robot stays where it is and the plan is abandoned.
       const Vec2 dir(std::cos(pose.yaw), std::sin(pose.yaw));
-      result.collisions.push_back(
-          CollisionEvent{t, from, from + dir * config.loop.max_speed_mps * dt});
+      const Vec2 refused = from + dir * config.loop.max_speed_mps * dt;
+      result.collisions.push_back(CollisionEvent{t, from, refused});
+      feelContact(refused);
       driver->clearPath();
       record(stage);
       sense(false);

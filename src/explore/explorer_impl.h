@@ -26,6 +26,8 @@ struct Explorer::Impl {
   bool sense(bool force);
   // Whether the path ahead (LoopConfig::lookahead_m) crosses an obstacle in the robot's map.
   bool obstacleAhead();
+  /// A refused step: what the bumper and wheels report at the refused position (see drive()).
+  void feelContact(const Vec2& at);
   void sampleCoverage();
   void record(Stage stage);
   std::optional<Termination> shouldStop(int iterations) const;
@@ -72,6 +74,9 @@ struct Explorer::Impl {
   int no_gain_windows = 0;
   int root_node = -1;  // the global node of the last local graph's root
   std::vector<double> gain_scratch[2];
+  /// Ground-truth obstacle voxels the robot has touched: written into its map again after every
+  /// scan, since the misses of later scans would otherwise clear a thin rail's voxel again.
+  std::vector<Vec3> contacts;
   ExploreResult result;
 };
 
