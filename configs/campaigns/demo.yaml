@@ -1,6 +1,6 @@
 # The demo campaign (scripts/demo): the default indoor world and both railing worlds, both gains,
-# seeds 1-3, every run capped at 450 s of simulated time so that the campaign ends within about
-# 15 minutes on two cores. `graphgain bench explore --campaign configs/campaigns/demo.yaml`.
+# seeds 1-3, every run capped at 300 s of simulated time (the railing worlds are explored within
+# it, the default world in part) so that the campaign ends well within 15 minutes on two cores. `graphgain bench explore --campaign configs/campaigns/demo.yaml`.
 name: demo
 worlds:
   - ../explore/indoor_corridors.yaml
@@ -8,7 +8,7 @@ worlds:
   - ../explore/railing_alcove.yaml
 methods: [graph, unknown]
 seeds: [1, 2, 3]
-max_sim_time_s: 450.0
+max_sim_time_s: 300.0
 timeout_s: 1200.0
 shadow_gain: true
 progress_period_s: 5.0

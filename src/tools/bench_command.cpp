@@ -68,18 +68,18 @@ Command addBenchCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
 
-  CLI::App* explore = bench->add_subcommand(
+  CLI::App* run = bench->add_subcommand(
       "explore",
       "Run an exploration campaign (worlds x methods x seeds), one graphgain explore process per "
       "run, resumable; write logs/<world>.log and coverage.db");
-  explore->add_option("--campaign", o->campaign, "Campaign YAML (configs/campaigns/)")
+  run->add_option("--campaign", o->campaign, "Campaign YAML (configs/campaigns/)")
       ->required()
       ->check(CLI::ExistingFile);
-  explore->add_option("--out", o->out, "Campaign directory (default: bench_<campaign name>)");
-  explore->add_option("--jobs,-j", o->jobs, "Runs at a time (a process pool)")
+  run->add_option("--out", o->out, "Campaign directory (default: bench_<campaign name>)");
+  run->add_option("--jobs,-j", o->jobs, "Runs at a time (a process pool)")
       ->check(CLI::Range(1, 256));
-  explore->add_option("--shard", o->shard,
-                      "Run only shard i of N (i/N, e.g. a Slurm array task); merge afterwards");
+  run->add_option("--shard", o->shard,
+                  "Run only shard i of N (i/N, e.g. a Slurm array task); merge afterwards");
 
   CLI::App* merge = bench->add_subcommand(
       "merge", "Join the runs of campaign directories (e.g. shards) into one coverage.db");
@@ -92,7 +92,7 @@ Command addBenchCommand(CLI::App& app) {
   merge->add_flag("--allow-missing", o->allow_missing,
                   "Write the database even when runs are not recorded yet");
 
-  return [o, explore, merge]() -> int {
+  return [o, merge]() -> int {
     const bench::Campaign c = config::loadCampaign(o->campaign);
     if (o->out.empty()) o->out = "bench_" + c.name;
     if (merge->parsed()) {
@@ -101,7 +101,6 @@ Command addBenchCommand(CLI::App& app) {
       fs::create_directories(o->out);
       return writeDatabase(c, roots, o->out, !o->allow_missing);
     }
-    (void)explore;
     const bench::Shard shard = bench::Shard::parse(o->shard);
     fs::create_directories(o->out);
     std::printf(

@@ -122,6 +122,7 @@ CampaignSummary CampaignRunner::run(int jobs, const bench::Shard& shard,
   std::map<pid_t, Child> children;
   std::size_t next = 0;
   int done = sum.skipped;
+  bool forwarded = false;
   while (next < todo.size() || !children.empty()) {
     while (stop.load() == 0 && next < todo.size() && static_cast<int>(children.size()) < jobs) {
       Child c;
@@ -131,6 +132,12 @@ CampaignSummary CampaignRunner::run(int jobs, const bench::Shard& shard,
       c.start = Clock::now();
       c.pid = spawnExplore(exe_, campaign_, runs[c.run], c.dir);
       children[c.pid] = c;
+    }
+    if (stop.load() != 0 && !forwarded) {
+      // A stop signal that reached only this process (e.g. SIGTERM from a scheduler) is passed
+      // on, so that the running explorations write their partial data and end.
+      forwarded = true;
+      for (const auto& [p, c] : children) kill(p, SIGINT);
     }
     if (stop.load() != 0 && next < todo.size()) {
       next = todo.size();  // launch nothing more
