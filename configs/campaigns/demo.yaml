@@ -1,6 +1,7 @@
 # The demo campaign (scripts/demo): the default indoor world and both railing worlds, both gains,
 # seeds 1-3, every run capped at 300 s of simulated time (the railing worlds are explored within
-# it, the default world in part) so that the campaign ends well within 15 minutes on two cores. `graphgain bench explore --campaign configs/campaigns/demo.yaml`.
+# it, the default world in part) so that the campaign ends well within 15 minutes on two cores.
+# Run: graphgain bench explore --campaign configs/campaigns/demo.yaml --out out/demo --jobs 2
 name: demo
 worlds:
   - ../explore/indoor_corridors.yaml
