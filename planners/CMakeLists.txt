@@ -8,6 +8,6 @@ gg_add_library(planners
 
 # The bridge from the planner's ranking interface to the gain module.
 gg_add_library(planners_gain
-  SOURCES src/gain_ranker.cpp src/local_stage.cpp
+  SOURCES src/gain_ranker.cpp src/local_stage.cpp src/problem_benchmark.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PUBLIC_DEPS gg::planners gg::gain)
+  PUBLIC_DEPS gg::planners gg::gain gg::bench)

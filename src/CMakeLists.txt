@@ -38,13 +38,15 @@ gg_add_library(io
 # config is the only module that includes yaml-cpp.
 # bench: campaigns and OMPL's benchmark log format (no OMPL headers: the format is text).
 gg_add_library(bench
-  SOURCES bench/campaign.cpp bench/benchmark_log.cpp
+  SOURCES bench/campaign.cpp bench/benchmark_log.cpp bench/planner_problem.cpp
+          bench/planner_bench_config.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common)
 
 gg_add_library(config
   SOURCES config/yaml_reader.cpp config/world_loader.cpp config/planner_loader.cpp
           config/explore_loader.cpp config/campaign_loader.cpp
+          config/planner_bench_loader.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull gg::explore gg::bench
   PRIVATE_DEPS yaml-cpp)
@@ -58,7 +60,8 @@ if(GG_BUILD_TOOLS)
   add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp
                            tools/plan_command.cpp tools/plan_picture.cpp tools/explore_command.cpp
                            tools/explore_output.cpp tools/bench_command.cpp
-                           tools/campaign_runner.cpp tools/coverage_logs.cpp tools/spawn_process.cpp)
+                           tools/campaign_runner.cpp tools/coverage_logs.cpp tools/spawn_process.cpp
+                           tools/planner_bench_command.cpp)
   target_link_libraries(graphgain PRIVATE gg_plan_session gg::config gg::io gg::sensor
                                           gg::planners_gain gg::explore gg::bench CLI11::CLI11
                                           yaml-cpp)

@@ -22,7 +22,8 @@ gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer
             DEPS gg::world gg::config gg::sensor gg_octomap)
 gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
             DEPS gg::explore gg::config)
-gg_add_test(test_gg_bench SOURCES bench/test_benchmark_log.cpp DEPS gg::bench gg::config)
+gg_add_test(test_gg_bench SOURCES bench/test_benchmark_log.cpp bench/test_planner_problem.cpp
+            DEPS gg::bench gg::config)
 # Whole explorations of a small world: an integration test (too slow for the sanitizer pass).
 add_executable(test_gg_explorer explore/test_explorer.cpp)
 target_link_libraries(test_gg_explorer PRIVATE gg::explore gg::config GTest::gtest_main)
@@ -74,6 +75,12 @@ if(GG_BUILD_TOOLS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench_cli.sh $<TARGET_FILE:graphgain>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/bench)
   set_tests_properties(cli_bench PROPERTIES LABELS cli TIMEOUT 600)
+  # graphgain bench planner: saved problems through OMPL's Benchmark into runtime.db.
+  add_test(NAME cli_bench_planner
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench_planner_cli.sh
+                   $<TARGET_FILE:graphgain> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli/bench_planner)
+  set_tests_properties(cli_bench_planner PROPERTIES LABELS cli TIMEOUT 600)
   # The plotting script on a synthetic but complete exploration folder (77: no matplotlib).
   add_test(NAME plot_exploration
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_exploration.sh

@@ -13,3 +13,6 @@ max_sim_time_s: 300.0
 timeout_s: 1200.0
 shadow_gain: true
 progress_period_s: 5.0
+# Every run saves the planning problems of iterations 0, 40, 80, ... for the planner run-time
+# benchmark that scripts/demo runs next (configs/bench/planner_demo.yaml).
+save_snapshots: every:40

@@ -11,6 +11,12 @@ GainRanker::GainRanker(std::shared_ptr<gain::ExplorationRanker> ranker)
 
 std::vector<double> GainRanker::scoreNodes(const ExplorationTree& tree) {
   last_ = ranker_->rank(tree);
+  const gain::RankingTimings& t = last_.timings;
+  totals_.hull_ms += t.hull_ms;
+  totals_.gain_ms += t.gain_ms;
+  totals_.score_ms += t.score_ms;
+  totals_.total_ms += t.total_ms;
+  ++rankings_;
   return last_.score;
 }
 

@@ -17,48 +17,11 @@ namespace gg::planners {
 
 namespace ob = ompl::base;
 
-namespace {
-
-// The gain module's ranker, summing the timings of every ranking the planner asks for, so that
-// a loop reports what one iteration's gain computation costs (not just the final ranking).
-class AccumulatingRanker : public ViewpointRanker {
- public:
-  explicit AccumulatingRanker(std::shared_ptr<GainRanker> ranker) : ranker_(std::move(ranker)) {}
-  std::vector<double> scoreNodes(const ExplorationTree& tree) override {
-    std::vector<double> scores = ranker_->scoreNodes(tree);
-    const gain::RankingTimings& t = ranker_->lastResult().timings;
-    sum_.hull_ms += t.hull_ms;
-    sum_.gain_ms += t.gain_ms;
-    sum_.score_ms += t.score_ms;
-    sum_.total_ms += t.total_ms;
-    ++calls_;
-    return scores;
-  }
-  std::optional<HullDownsampling> hullDownsampling() const override {
-    return ranker_->hullDownsampling();
-  }
-  void reset() {
-    sum_ = gain::RankingTimings();
-    calls_ = 0;
-  }
-  const gain::RankingTimings& sum() const { return sum_; }
-  int calls() const { return calls_; }
-  GainRanker& gainRanker() { return *ranker_; }
-
- private:
-  std::shared_ptr<GainRanker> ranker_;
-  gain::RankingTimings sum_;
-  int calls_ = 0;
-};
-
-}  // namespace
-
 struct LocalStage::Impl {
   LocalStageConfig config;
   ob::SpaceInformationPtr si;
   ob::ProblemDefinitionPtr pdef;
   std::shared_ptr<GainRanker> gain_ranker;
-  std::shared_ptr<AccumulatingRanker> ranker;
   std::shared_ptr<ExplorationRRG> planner;
   bool has_graph = false;
 };
@@ -81,7 +44,6 @@ LocalStage::LocalStage(const map::OccupancyMap& map,
   s.si->setup();
   s.gain_ranker = std::make_shared<GainRanker>(
       std::make_shared<gain::ExplorationRanker>(map, config.gain, config.hull));
-  s.ranker = std::make_shared<AccumulatingRanker>(s.gain_ranker);
   s.planner = std::make_shared<ExplorationRRG>(s.si);
   if (!s.planner->params().setParams(config.planner_params, /*ignoreUnknown=*/false)) {
     throw ConfigError("planner: unknown or malformed parameter (see the log above)");
@@ -102,7 +64,7 @@ LocalStage::LocalStage(const map::OccupancyMap& map,
   }
   s.planner->setWindowHalfX(gain_window[0]);
   s.planner->setWindowHalfY(gain_window[1]);
-  s.planner->setRanker(s.ranker);
+  s.planner->setRanker(s.gain_ranker);
   s.planner->setSeed(config.seed);
   s.pdef = std::make_shared<ob::ProblemDefinition>(s.si);
   s.pdef->setGoal(std::make_shared<ExplorationGoal>(s.si));
@@ -111,7 +73,7 @@ LocalStage::LocalStage(const map::OccupancyMap& map,
 
 LocalStage::~LocalStage() = default;
 
-LocalPlan LocalStage::plan(const Vec3& sensor_position) {
+LocalPlan LocalStage::plan(const Vec3& sensor_position, LocalPlanInputs* inputs) {
   Impl& s = *impl_;
   // DSVP's dynamic expansion: the previous graph seeds the new one and its V_ch is carried
   // over (carryOver() keeps both and drops the rest).
@@ -122,7 +84,13 @@ LocalPlan LocalStage::plan(const Vec3& sensor_position) {
   start = std::vector<double>{sensor_position.x(), sensor_position.y(), sensor_position.z()};
   s.pdef->addStartState(start);
   if (!s.planner->isSetup()) s.planner->setup();
-  s.ranker->reset();
+  s.gain_ranker->resetTotals();
+  if (inputs != nullptr) {
+    inputs->sensor = sensor_position;
+    inputs->seeds = s.planner->getSeedNodes();
+    inputs->carried_vch = s.planner->getCarriedVch();
+    inputs->exploration_direction = s.gain_ranker->ranker().explorationDirection();
+  }
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -134,8 +102,8 @@ LocalPlan LocalStage::plan(const Vec3& sensor_position) {
   // The planner stops on its own rules; the condition only fires when the wall-clock safety
   // limit ran out first.
   out.hit_time_limit = ptc.eval();
-  out.rankings = s.ranker->sum();
-  out.ranking_calls = s.ranker->calls();
+  out.rankings = s.gain_ranker->totals();
+  out.ranking_calls = s.gain_ranker->rankings();
   s.has_graph = !s.planner->getExplorationTree().nodes.empty();
   if (status == ob::PlannerStatus::INVALID_START) {
     out.status = LocalPlan::Status::kInvalidStart;

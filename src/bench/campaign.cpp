@@ -47,6 +47,16 @@ void Campaign::validate() const {
   if (max_sim_time_s) c.positive("max_sim_time_s", *max_sim_time_s);
   c.positive("timeout_s", timeout_s);
   c.positive("progress_period_s", progress_period_s);
+  if (!save_snapshots.empty()) {
+    const bool every = save_snapshots.rfind("every:", 0) == 0 && save_snapshots.size() > 6 &&
+                       save_snapshots.find_first_not_of("0123456789", 6) == std::string::npos &&
+                       std::stol(save_snapshots.substr(6)) > 0;
+    const bool list = save_snapshots.find_first_not_of("0123456789,") == std::string::npos &&
+                      save_snapshots.front() != ',' && save_snapshots.back() != ',' &&
+                      save_snapshots.find(",,") == std::string::npos;
+    c.require(every || list, "save_snapshots: '" + save_snapshots +
+                                 "' is neither a list of iterations (3,10) nor every:N (N > 0)");
+  }
   c.throwIfAny();
 }
 

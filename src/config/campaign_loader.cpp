@@ -34,6 +34,7 @@ bench::Campaign loadCampaign(const std::string& path) {
   c.timeout_s = top.number("timeout_s", c.timeout_s);
   c.shadow_gain = top.boolean("shadow_gain", c.shadow_gain);
   c.progress_period_s = top.number("progress_period_s", c.progress_period_s);
+  c.save_snapshots = top.string("save_snapshots", c.save_snapshots);
   top.finish();
   try {
     c.validate();

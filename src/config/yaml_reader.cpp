@@ -122,6 +122,22 @@ Vec3 YamlMap::vec3(const std::string& key) {
   return Vec3(v[0], v[1], v[2]);
 }
 
+std::vector<Vec3> YamlMap::vec3s(const std::string& key) {
+  const YAML::Node n = get(key);
+  std::vector<Vec3> out;
+  if (!n) return out;
+  if (!n.IsSequence()) fail(key, "expected a list of [x, y, z] lists");
+  out.reserve(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node& e = n[i];
+    if (!e.IsSequence() || e.size() != 3) {
+      fail(key, "element " + std::to_string(i) + " is not a list [x, y, z] of 3 numbers");
+    }
+    out.emplace_back(toNumber(e[0], key), toNumber(e[1], key), toNumber(e[2], key));
+  }
+  return out;
+}
+
 YamlMap YamlMap::map(const std::string& key) {
   const YAML::Node n = get(key);
   if (!n) fail(key, "is required");

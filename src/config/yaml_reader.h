@@ -28,6 +28,8 @@ class YamlMap {
   std::string string(const std::string& key, const std::string& fallback);
   Vec2 vec2(const std::string& key);
   Vec3 vec3(const std::string& key);
+  /// A list of [x, y, z] lists; absent key = empty list.
+  std::vector<Vec3> vec3s(const std::string& key);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
   std::vector<std::string> strings(const std::string& key,
                                    const std::vector<std::string>& fallback);

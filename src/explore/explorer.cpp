@@ -77,9 +77,9 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   local_config.hull = config.hull;
   local_config.seed = config.seed;
   local_config.time_limit_s = config.loop.planner_time_limit_s;
-  Aabb bounds = truth.bounds();
-  bounds.max.z() += config.robot.sensor_height;
-  local = std::make_unique<planners::LocalStage>(*map, classifier, bounds, local_config);
+  local_bounds = truth.bounds();
+  local_bounds.max.z() += config.robot.sensor_height;
+  local = std::make_unique<planners::LocalStage>(*map, classifier, local_bounds, local_config);
   pose.x = truth.start().x;
   pose.y = truth.start().y;
   pose.yaw = truth.start().yaw;

@@ -58,6 +58,7 @@ struct Explorer::Impl {
   std::unique_ptr<CoverageMeter> coverage;
   std::unique_ptr<RobotDriver> driver;
   std::unique_ptr<planners::LocalStage> local;
+  Aabb local_bounds;  // the local stage's state space
   std::unique_ptr<gain::ExplorationRanker> shadow;
   GlobalGraph graph;
   Frontiers frontiers;

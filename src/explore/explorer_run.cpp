@@ -18,7 +18,10 @@ void Explorer::Impl::localIteration(IterationRecord& rec) {
   const auto t_inner = Clock::now();
   map->updateInner();  // FCL prunes its descent on inner nodes
   rec.wall.scan_ms += msSince(t_inner);
-  const planners::LocalPlan plan = local->plan(sensor);
+  const bool want_problem =
+      hooks->wants_problem && hooks->problem && hooks->wants_problem(rec.iteration);
+  planners::LocalPlanInputs inputs;
+  const planners::LocalPlan plan = local->plan(sensor, want_problem ? &inputs : nullptr);
   if (plan.hit_time_limit) ++result.planner_time_limits;
   rec.hit_time_limit = plan.hit_time_limit;
   ++result.local_iterations;
@@ -42,6 +45,13 @@ void Explorer::Impl::localIteration(IterationRecord& rec) {
     const std::vector<int> ids = graph.merge(tree);
     root_node = ids[tree.root];
     if (ranked) graph.refreshCandidates(tree, ids, ranking.volumetric_gain, rec.iteration);
+  }
+  if (want_problem && !tree.nodes.empty()) {
+    std::optional<Vec3> viewpoint;
+    if (plan.status == planners::LocalPlan::Status::kViewpoint && !plan.path.empty()) {
+      viewpoint = plan.path.back();
+    }
+    hooks->problem(ProblemView{rec, inputs, pose.yaw, local_bounds, viewpoint, *map});
   }
   if (plan.status == planners::LocalPlan::Status::kViewpoint) {
     rec.outcome = Outcome::kLocalPlan;

@@ -109,7 +109,8 @@ Vec3 chooseFrameOrigin(const Aabb& bounds, const MapConfig& config) {
   return origin;
 }
 
-OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
+OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config,
+                                    const Vec3& frame_origin) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open octree file (missing or unreadable)");
   // OctoMap's readers print to stderr and return null or false on failure; they are called
@@ -132,7 +133,7 @@ OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config) {
     tree.reset(occ);
   }
   config.resolution = tree->getResolution();
-  OccupancyMap map(config);
+  OccupancyMap map(config, frame_origin);
   map.tree_ = std::shared_ptr<octomap::OcTree>(tree.release());
   // The file's log-odds are kept; only the thresholds used for classification come from config.
   applyConfig(*map.tree_, map.config_);

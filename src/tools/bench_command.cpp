@@ -1,4 +1,5 @@
-// `graphgain bench explore|merge`: exploration campaigns as OMPL benchmark logs and databases.
+// `graphgain bench explore|merge|planner`: exploration campaigns and planner problems as OMPL
+// benchmark logs and Planner Arena databases.
 #include <atomic>
 #include <climits>
 #include <csignal>
@@ -10,6 +11,7 @@
 #include "campaign_runner.h"
 #include "commands.h"
 #include "coverage_logs.h"
+#include "planner_bench_command.h"
 #include <unistd.h>
 
 #include "gg/common/error.h"
@@ -92,7 +94,24 @@ Command addBenchCommand(CLI::App& app) {
   merge->add_flag("--allow-missing", o->allow_missing,
                   "Write the database even when runs are not recorded yet");
 
-  return [o, merge]() -> int {
+  auto po = std::make_shared<PlannerBenchOptions>();
+  CLI::App* planner = bench->add_subcommand(
+      "planner",
+      "Run saved planning problems (graphgain explore --save-snapshots) through OMPL's "
+      "Benchmark: ExplorationRRG with Graph and Unknown Gain, RRT, RRTConnect, PRM; write "
+      "planner_logs/ and runtime.db");
+  planner->add_option("--config", po->config, "Planner benchmark YAML (configs/bench/)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  planner->add_option("--out", po->out, "Output directory (default: bench_<name>)");
+  planner
+      ->add_option("--problems", po->problems,
+                   "Problem folders, or folders holding them (added to the config's)")
+      ->check(CLI::ExistingDirectory);
+  planner->add_flag("--force", po->force, "Re-run problems that already have a log");
+
+  return [o, po, merge, planner]() -> int {
+    if (planner->parsed()) return runPlannerBench(*po);
     const bench::Campaign c = config::loadCampaign(o->campaign);
     if (o->out.empty()) o->out = "bench_" + c.name;
     if (merge->parsed()) {

@@ -87,6 +87,10 @@ pid_t spawnExplore(const std::string& exe, const bench::Campaign& c, const bench
                                 "--gain", r.method,  "--seed",       std::to_string(r.seed),
                                 "--out",  dir,       "--no-pictures"};
   if (c.shadow_gain) args.push_back("--shadow-gain");
+  if (!c.save_snapshots.empty()) {
+    args.push_back("--save-snapshots");
+    args.push_back(c.save_snapshots);
+  }
   if (c.max_sim_time_s) {
     args.push_back("--max-sim-time");
     args.push_back(bench::formatReal(*c.max_sim_time_s));

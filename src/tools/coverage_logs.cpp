@@ -215,28 +215,32 @@ void writeCoverageDatabase(const CoverageLogs& logs, const std::string& out) {
     fs::rename(tmp, p);
     files.push_back(p.string());
   }
+  runBenchmarkStatistics(files, (fs::path(out) / "coverage.db").string(),
+                         (fs::path(out) / "coverage_db.log").string());
+}
+
+void runBenchmarkStatistics(const std::vector<std::string>& logs, const std::string& db,
+                            const std::string& script_log) {
   const std::string script = "/usr/bin/ompl_benchmark_statistics";
   if (!fs::exists(script)) {
     throw InputError(script +
-                     " not found (Debian package ompl-demos; scripts/setup installs it)"
-                     "; the logs are in " +
-                     dir.string());
+                     " not found (Debian package ompl-demos; scripts/setup installs it); the logs "
+                     "are kept");
   }
-  const fs::path db = fs::path(out) / "coverage.db";
-  const fs::path tmp_db = fs::path(out) / "coverage.db.tmp";
+  const std::string tmp_db = db + ".tmp";
   fs::remove(tmp_db);
   // Debian's interpreter: the script's own shebang, whatever python3 comes first on PATH.
-  std::vector<std::string> args{"/usr/bin/python3", script, "-d", tmp_db.string()};
-  args.insert(args.end(), files.begin(), files.end());
-  const pid_t pid = spawnProcess(std::move(args), (fs::path(out) / "coverage_db.log").string());
+  std::vector<std::string> args{"/usr/bin/python3", script, "-d", tmp_db};
+  args.insert(args.end(), logs.begin(), logs.end());
+  const pid_t pid = spawnProcess(std::move(args), script_log);
   const bool started = pid > 0;
   int status = -1;
   if (started) waitpid(pid, &status, 0);
   const bool ok = started && WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!ok || !fs::exists(tmp_db)) {
     fs::remove(tmp_db);
-    throw InputError("ompl_benchmark_statistics failed (see " +
-                     (fs::path(out) / "coverage_db.log").string() + "); the logs are kept");
+    throw InputError("ompl_benchmark_statistics failed (see " + script_log +
+                     "); the logs are kept");
   }
   fs::rename(tmp_db, db);
 }

@@ -33,6 +33,12 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
 /// (the logs are kept).
 void writeCoverageDatabase(const CoverageLogs& logs, const std::string& out);
 
+/// Builds the database `db` from OMPL benchmark logs with Debian's `ompl_benchmark_statistics`
+/// (ompl-demos, run by /usr/bin/python3), through a temporary file renamed on success; the
+/// script's output goes to `script_log`. @throws InputError when the script is missing or fails.
+void runBenchmarkStatistics(const std::vector<std::string>& logs, const std::string& db,
+                            const std::string& script_log);
+
 /// The first line's version: graphgain's and the OMPL package's, one word.
 std::string benchmarkVersion();
 

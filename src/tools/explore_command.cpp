@@ -13,6 +13,7 @@
 #include <ompl/util/Console.h>
 #include <unistd.h>
 
+#include "gg/bench/planner_problem.h"
 #include "gg/common/error.h"
 #include "gg/config/explore_loader.h"
 #include "gg/explore/explorer.h"
@@ -39,10 +40,10 @@ struct SnapshotPlan {
   bool wants(int i) const { return every > 0 ? i % every == 0 : list.count(i) > 0; }
 };
 
-SnapshotPlan parseSnapshots(const std::string& text) {
+SnapshotPlan parseSnapshots(const std::string& text, const char* option) {
   SnapshotPlan plan;
   if (text.empty()) return plan;
-  const auto number = [&text](const std::string& s) {
+  const auto number = [&text, option](const std::string& s) {
     std::size_t used = 0;
     int v = -1;
     try {
@@ -51,7 +52,7 @@ SnapshotPlan parseSnapshots(const std::string& text) {
       used = 0;
     }
     if (used != s.size() || v < 0) {
-      throw ConfigError("--snapshots '" + text +
+      throw ConfigError(std::string(option) + " '" + text +
                         "': expected a comma-separated list of iterations or every:N (N > 0)");
     }
     return v;
@@ -113,7 +114,7 @@ Command addExploreCommand(CLI::App& app) {
       "Explore a world with the simulated robot: local stage (ExplorationRRG + hull + gain), "
       "global relocation, LiDAR; writes metrics.json, CSV data, map.bt and pictures");
   struct Options {
-    std::string config, gain, out = "out/explore", snapshots;
+    std::string config, gain, out = "out/explore", snapshots, problems;
     unsigned seed = 1;
     double max_sim_time = 0.0;
     bool shadow = false, no_pictures = false;
@@ -130,13 +131,18 @@ Command addExploreCommand(CLI::App& app) {
                 "Also evaluate the other gain on every tree (timed, not deciding)");
   cmd->add_option("--snapshots", o->snapshots,
                   "Iterations to snapshot for the Fig. 7 pictures: a list (3,10,42) or every:N");
+  cmd->add_option("--save-snapshots", o->problems,
+                  "Local iterations whose planning problem to save for graphgain bench planner "
+                  "(map.bt, pose, previous graph and V_ch, window) in DIR/problems: a list or "
+                  "every:N");
   cmd->add_option("--max-sim-time", o->max_sim_time,
                   "Cap of simulated time in s (overrides loop.max_sim_time_s)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-pictures", o->no_pictures, "Do not run scripts/plot_exploration");
   return [cmd, o]() {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const SnapshotPlan snapshots = parseSnapshots(o->snapshots);
+    const SnapshotPlan snapshots = parseSnapshots(o->snapshots, "--snapshots");
+    const SnapshotPlan problems = parseSnapshots(o->problems, "--save-snapshots");
     config::ExploreFile file = config::loadExploreFile(o->config);
     explore::ExploreConfig& c = file.config;
     if (!o->gain.empty()) c.gain.method = gain::parseGainMethod(o->gain);
@@ -151,6 +157,8 @@ Command addExploreCommand(CLI::App& app) {
     // A stale metrics.json would make an unfinished run look complete.
     std::error_code ec;
     fs::remove(out / "metrics.json", ec);
+    // Problems of an earlier run in this folder would mix with this run's.
+    fs::remove_all(out / "problems", ec);
     fs::create_directories(out / "top");
     writeFileAtomic((out / "top" / "raster.json").string(), rasterJson(truth));
     io::writePng((out / "top" / "truth.png").string(), truthRaster(truth, explorer.floor()));
@@ -175,6 +183,37 @@ Command addExploreCommand(CLI::App& app) {
       writeSnapshot((out / "snapshots" / name).string(), v, truth, explorer.floor(), c.robot,
                     method);
     };
+    const std::string config_text = readFile(o->config);
+    hooks.wants_problem = [problems](int i) { return problems.wants(i); };
+    hooks.problem = [&](const explore::ProblemView& v) {
+      bench::PlannerProblem p;
+      p.world = truth.name();
+      p.config_file = o->config;
+      p.config_hash = fnv1a(config_text);
+      p.method = method;
+      p.seed = c.seed;
+      p.iteration = v.record.iteration;
+      p.sim_time_s = v.record.t_s;
+      p.sensor = v.inputs.sensor;
+      p.yaw = v.yaw;
+      p.ground_z = v.inputs.sensor.z() - c.robot.sensor_height;
+      p.bounds = v.bounds;
+      p.window_half = c.gain.window_half_extent_m;
+      p.frame_origin = v.map.frameOrigin();
+      p.resolution = v.map.resolution();
+      p.seeds = v.inputs.seeds;
+      for (const planners::VchPoint& q : v.inputs.carried_vch) {
+        p.carried_vch.push_back({q.position, q.label});
+      }
+      p.exploration_direction = v.inputs.exploration_direction;
+      p.viewpoint = v.viewpoint;
+      const fs::path dir = out / "problems" / p.name();
+      fs::create_directories(dir);
+      // problem.yaml last: a folder without it is not a problem.
+      fs::remove(dir / "problem.yaml");
+      v.map.writeBinary((dir / p.map_file).string());
+      writeFileAtomic((dir / "problem.yaml").string(), bench::plannerProblemYaml(p));
+    };
     g_stop = false;
     g_signal = 0;
     auto old_int = std::signal(SIGINT, onSignal);
@@ -192,7 +231,7 @@ Command addExploreCommand(CLI::App& app) {
     info.shadow_gain = c.shadow_gain;
     info.config_hash =
         fnv1a(method + "|" + std::to_string(c.seed) + "|" + std::to_string(c.loop.max_sim_time_s),
-              fnv1a(readFile(o->config)));
+              fnv1a(config_text));
     writeFileAtomic((out / "coverage.csv").string(), coverageCsv(r));
     writeFileAtomic((out / "trajectory.csv").string(), trajectoryCsv(r));
     writeFileAtomic((out / "iterations.csv").string(), iterationsCsv(r));

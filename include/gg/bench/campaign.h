@@ -28,6 +28,9 @@ struct Campaign {
   double timeout_s = 3600.0;             ///< Wall-clock limit per run (status Timeout).
   bool shadow_gain = true;  ///< Times the other gain on the same trees (the gain-time ratio).
   double progress_period_s = 5.0;  ///< Simulated seconds between progress samples in the logs.
+  /// Passed to every run as `--save-snapshots`: the local iterations whose planning problems
+  /// the runs save for `graphgain bench planner` (a list "3,10" or "every:N"); empty: none.
+  std::string save_snapshots;
 
   /// @throws gg::ConfigError naming every invalid field (prefix `campaign`).
   void validate() const;

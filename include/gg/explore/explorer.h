@@ -16,6 +16,7 @@
 #include "gg/gain/exploration_ranker.h"
 #include "gg/hull/labeled_polygon.h"
 #include "gg/map/occupancy_map.h"
+#include "gg/planners/local_stage.h"
 #include "gg/world/ground_truth.h"
 #include "gg/world/reachability.h"
 
@@ -138,6 +139,19 @@ struct SnapshotView {
   const map::OccupancyMap& map;
 };
 
+/// A local planning problem as the planner saw it, handed to Hooks::problem right after the
+/// iteration's solve() (the map is still the one it planned on): what `graphgain explore
+/// --save-snapshots` writes for `graphgain bench planner`.
+struct ProblemView {
+  const IterationRecord& record;
+  const planners::LocalPlanInputs& inputs;
+  double yaw;
+  Aabb bounds;  ///< The state space's bounds (world frame, sensor heights included).
+  /// The deciding method's viewpoint (the end of the chosen path), if the iteration chose one.
+  std::optional<Vec3> viewpoint;
+  const map::OccupancyMap& map;
+};
+
 /// Live progress, once per iteration.
 struct Progress {
   double t_s = 0.0;
@@ -152,6 +166,9 @@ struct ExploreHooks {
   /// Whether iteration i wants a snapshot (both gains are then computed on its tree).
   std::function<bool(int)> wants_snapshot;
   std::function<void(const SnapshotView&)> snapshot;
+  /// Whether local iteration i's planning problem is wanted, and its receiver.
+  std::function<bool(int)> wants_problem;
+  std::function<void(const ProblemView&)> problem;
   const std::atomic<bool>* stop = nullptr;  ///< Set to end the run as kInterrupted.
 };
 

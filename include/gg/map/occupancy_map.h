@@ -53,8 +53,11 @@ class OccupancyMap {
   explicit OccupancyMap(const MapConfig& config, const Vec3& frame_origin = Vec3::Zero());
 
   /// Loads an octree file (.bt or .ot holding an OcTree) as the map; the file's resolution
-  /// replaces config.resolution. @throws InputError naming the file and the problem.
-  static OccupancyMap fromFile(const std::string& path, MapConfig config);
+  /// replaces config.resolution. `frame_origin` is the world position of the file's origin (a
+  /// map written by writeBinary() in a shifted frame). @throws InputError naming the file and
+  /// the problem, ConfigError for a non-finite origin.
+  static OccupancyMap fromFile(const std::string& path, MapConfig config,
+                               const Vec3& frame_origin = Vec3::Zero());
 
   const MapConfig& config() const { return config_; }
   double resolution() const { return config_.resolution; }

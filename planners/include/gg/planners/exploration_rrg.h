@@ -112,10 +112,14 @@ class ExplorationRRG : public ompl::base::Planner {
   /// seeds inside the new window whose state is still valid and that connect to the graph by a
   /// valid motion within the connection radius are kept; the rest are dropped.
   void setSeedNodes(std::vector<Vec3> positions) { seeds_ = std::move(positions); }
+  /// The seeds the next solve() will use (solve() consumes them).
+  const std::vector<Vec3>& getSeedNodes() const { return seeds_; }
 
   /// The previous iteration's V_ch (getVch()), used by the next solve() in exploration mode:
   /// pruned against the new window, then added to the failure records (parent -1).
   void setCarriedVch(std::vector<VchPoint> points) { carried_ = std::move(points); }
+  /// The V_ch the next solve() will carry, before pruning (solve() consumes it).
+  const std::vector<VchPoint>& getCarriedVch() const { return carried_; }
   /// V_ch of the last solve(): every node (successful) and every failure record (carried ones
   /// included), i.e. the hull input of the last ranking.
   std::vector<VchPoint> getVch() const;

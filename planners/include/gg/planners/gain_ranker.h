@@ -23,9 +23,21 @@ class GainRanker : public ViewpointRanker {
   const gain::RankingResult& lastResult() const { return last_; }
   gain::ExplorationRanker& ranker() { return *ranker_; }
 
+  /// Sums of the timings of every ranking since resetTotals(), and their number: what one
+  /// solve() spent in hull and gain (the planner's early stop ranks the graph once per new node
+  /// from min_new_nodes_with_gain on, not just once at the end).
+  const gain::RankingTimings& totals() const { return totals_; }
+  int rankings() const { return rankings_; }
+  void resetTotals() {
+    totals_ = gain::RankingTimings();
+    rankings_ = 0;
+  }
+
  private:
   std::shared_ptr<gain::ExplorationRanker> ranker_;
   gain::RankingResult last_;
+  gain::RankingTimings totals_;
+  int rankings_ = 0;
 };
 
 }  // namespace gg::planners

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "gg/map/occupancy_map.h"
 #include "gg/map/robot_config.h"
 #include "gg/map/state_classifier.h"
+#include "gg/planners/vch_pruning.h"
 
 namespace gg::planners {
 
@@ -48,6 +50,16 @@ struct LocalPlan {
   int ranking_calls = 0;
 };
 
+/// What one plan() started from, enough to pose the same planning problem again (the problems
+/// of `graphgain bench planner`): the seeds and the carried V_ch before solve() filtered them,
+/// and the exploration direction the ranking used.
+struct LocalPlanInputs {
+  Vec3 sensor = Vec3::Zero();
+  std::vector<Vec3> seeds;
+  std::vector<VchPoint> carried_vch;
+  std::optional<Vec2> exploration_direction;
+};
+
 /// DSVP's local stage on graphgain's planner, for a loop that owns the map: ExplorationRRG with
 /// the gain module's ranker over a 3-D state space covering `bounds`, re-rooted at the robot at
 /// every plan() with the previous graph as seeds and the previous V_ch carried over (the
@@ -65,7 +77,8 @@ class LocalStage {
   LocalStage& operator=(const LocalStage&) = delete;
 
   /// One iteration from the robot's sensor position: carry the previous graph over, solve.
-  LocalPlan plan(const Vec3& sensor_position);
+  /// With `inputs`, what the solve starts from is copied there first.
+  LocalPlan plan(const Vec3& sensor_position, LocalPlanInputs* inputs = nullptr);
   /// Adopts a plan's path: DSVP's exploration direction for the next rankings.
   void adopt(const std::vector<Vec3>& path);
 
