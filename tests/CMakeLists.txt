@@ -23,6 +23,7 @@ gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer
 gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
             DEPS gg::explore gg::config)
 gg_add_test(test_gg_bench SOURCES bench/test_benchmark_log.cpp bench/test_planner_problem.cpp
+            bench/test_campaign_sweep.cpp
             DEPS gg::bench gg::config)
 # Whole explorations of a small world: an integration test (too slow for the sanitizer pass).
 add_executable(test_gg_explorer explore/test_explorer.cpp)

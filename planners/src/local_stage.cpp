@@ -6,6 +6,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
 
 #include "gg/common/error.h"
 #include "gg/planners/classifying_motion_validator.h"
@@ -25,6 +26,32 @@ struct LocalStage::Impl {
   std::shared_ptr<ExplorationRRG> planner;
   bool has_graph = false;
 };
+
+void validatePlannerParams(const std::map<std::string, std::string>& params) {
+  if (params.empty()) return;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  space->setBounds(-1.0, 1.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  ExplorationRRG probe(si);
+  for (const auto& [key, value] : params) {
+    if (!probe.params().hasParam(key)) {
+      std::string known;
+      std::vector<std::string> names;
+      probe.params().getParamNames(names);
+      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw ConfigError("planner." + key + ": unknown parameter (ExplorationRRG has " + known +
+                        ")");
+    }
+    bool ok = false;
+    std::string why = "not accepted";
+    try {
+      ok = probe.params().setParam(key, value);
+    } catch (const ompl::Exception& e) {
+      why = e.what();
+    }
+    if (!ok) throw ConfigError("planner." + key + ": value '" + value + "' " + why);
+  }
+}
 
 LocalStage::LocalStage(const map::OccupancyMap& map,
                        std::shared_ptr<map::StateClassifier> classifier, const Aabb& bounds,

@@ -47,6 +47,14 @@ void Campaign::validate() const {
   if (max_sim_time_s) c.positive("max_sim_time_s", *max_sim_time_s);
   c.positive("timeout_s", timeout_s);
   c.positive("progress_period_s", progress_period_s);
+  std::set<std::string> keys;
+  for (const SweepAxis& a : sweep) {
+    if (a.key.empty() || a.key.find_first_of(" \t=") != std::string::npos) {
+      c.require(false, "sweep: '" + a.key + "' is not a dotted key");
+    }
+    if (!keys.insert(a.key).second) c.require(false, "sweep: '" + a.key + "' is listed twice");
+    if (a.values.empty()) c.require(false, "sweep: " + a.key + " lists no value");
+  }
   if (!save_snapshots.empty()) {
     const bool every = save_snapshots.rfind("every:", 0) == 0 && save_snapshots.size() > 6 &&
                        save_snapshots.find_first_not_of("0123456789", 6) == std::string::npos &&
@@ -60,12 +68,36 @@ void Campaign::validate() const {
   c.throwIfAny();
 }
 
-std::vector<CampaignRun> Campaign::runs() const {
-  std::vector<CampaignRun> out;
+std::vector<CampaignExperiment> Campaign::experiments() const {
+  // The sweep's combinations, the first axis varying slowest.
+  std::vector<Settings> combos{Settings{}};
+  for (const SweepAxis& axis : sweep) {
+    std::vector<Settings> next;
+    for (const Settings& c : combos) {
+      for (const std::string& v : axis.values) {
+        Settings s = c;
+        s.emplace_back(axis.key, v);
+        next.push_back(std::move(s));
+      }
+    }
+    combos = std::move(next);
+  }
+  std::vector<CampaignExperiment> out;
   const std::vector<std::string> names = worlds();
   for (std::size_t w = 0; w < configs.size(); ++w) {
+    for (std::size_t k = 0; k < combos.size(); ++k) {
+      const std::string name = sweep.empty() ? names[w] : names[w] + "_v" + std::to_string(k + 1);
+      out.push_back(CampaignExperiment{w, name, combos[k]});
+    }
+  }
+  return out;
+}
+
+std::vector<CampaignRun> Campaign::runs() const {
+  std::vector<CampaignRun> out;
+  for (const CampaignExperiment& e : experiments()) {
     for (const std::string& m : methods) {
-      for (int s : seeds) out.push_back(CampaignRun{configs[w], names[w], m, s});
+      for (int s : seeds) out.push_back(CampaignRun{configs[e.config], e.name, m, s, e.settings});
     }
   }
   return out;

@@ -27,6 +27,16 @@ std::string vec3(const Vec3& v) { return vec(v.data(), 3); }
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
+// A YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
 }  // namespace
 
 std::string PlannerProblem::name() const {
@@ -79,8 +89,12 @@ std::string plannerProblemYaml(const PlannerProblem& p) {
         "# graphgain bench planner. World frame, metres; map.bt is in the map frame\n"
         "# (world = map + frame_origin).\n";
   os << "world: " << p.world << "\n";
-  os << "config_file: \"" << p.config_file << "\"\n";
+  os << "config_file: " << quoted(p.config_file) << "\n";
   os << "config_hash: \"" << std::hex << p.config_hash << std::dec << "\"\n";
+  if (!p.settings.empty()) {
+    os << "settings:\n";
+    for (const auto& [key, value] : p.settings) os << "  " << key << ": " << quoted(value) << "\n";
+  }
   os << "method: " << p.method << "\n";
   os << "seed: " << p.seed << "\n";
   os << "iteration: " << p.iteration << "\n";

@@ -35,6 +35,14 @@ bench::Campaign loadCampaign(const std::string& path) {
   c.shadow_gain = top.boolean("shadow_gain", c.shadow_gain);
   c.progress_period_s = top.number("progress_period_s", c.progress_period_s);
   c.save_snapshots = top.string("save_snapshots", c.save_snapshots);
+  if (top.has("sweep")) {
+    // A mapping of dotted explore-config keys to lists of values, in the file's order.
+    YamlMap axes = top.map("sweep");
+    for (const std::string& key : axes.keys()) {
+      c.sweep.push_back(bench::SweepAxis{key, axes.strings(key, {})});
+    }
+    axes.finish();
+  }
   top.finish();
   try {
     c.validate();
@@ -45,7 +53,15 @@ bench::Campaign loadCampaign(const std::string& path) {
     if (!std::filesystem::exists(config)) {
       throw InputError(path + ": worlds: explore config '" + config + "' does not exist");
     }
-    loadExploreFile(config);
+  }
+  // Every experiment's settings are checked against its config before anything runs.
+  for (const bench::CampaignExperiment& e : c.experiments()) {
+    try {
+      loadExploreFile(c.configs[e.config], e.settings);
+    } catch (const ConfigError& err) {
+      if (e.settings.empty()) throw;
+      throw ConfigError(path + ": sweep (experiment " + e.name + "): " + err.what());
+    }
   }
   return c;
 }

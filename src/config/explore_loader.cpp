@@ -98,8 +98,18 @@ void section(YamlMap& top, const char* key, T& target, F read) {
 
 }  // namespace
 
-ExploreFile loadExploreFile(const std::string& path) {
-  YamlMap top(loadYamlFile(path), path, "");
+std::pair<std::string, std::string> parseSetting(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("setting '" + text + "': expected KEY=VALUE, e.g. planner.max_extension=1.5");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+ExploreFile loadExploreFile(const std::string& path, const Settings& settings) {
+  YAML::Node root = loadYamlFile(path);
+  for (const auto& [key, value] : settings) applySetting(root, key, value, path);
+  YamlMap top(root, path, "");
   ExploreFile out;
   explore::ExploreConfig& c = out.config;
   try {

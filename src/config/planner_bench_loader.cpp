@@ -89,6 +89,13 @@ bench::PlannerProblem loadPlannerProblem(const std::string& dir) {
     used = 0;
   }
   if (hash.empty() || used != hash.size()) top.fail("config_hash", "expects a hexadecimal hash");
+  if (top.has("settings")) {
+    YamlMap settings = top.map("settings");
+    for (const std::string& key : settings.keys()) {
+      p.settings.emplace_back(key, settings.string(key, ""));
+    }
+    settings.finish();
+  }
   p.method = top.string("method", "");
   p.seed = wholeNumber(top, "seed", p.seed);
   p.iteration = static_cast<int>(wholeNumber(top, "iteration", 0));

@@ -8,6 +8,7 @@
 #include "yaml_reader.h"
 
 #include "gg/common/error.h"
+#include "gg/planners/local_stage.h"
 
 namespace gg::config {
 namespace {
@@ -107,6 +108,7 @@ void readPlannerSections(YamlMap& top, const std::string& path, PlannerFile& out
       planner_window[0] = plannerWindowHalf(p, kWindowHalfXParam);
       planner_window[1] = plannerWindowHalf(p, kWindowHalfYParam);
       out.planner_params = p.scalars();
+      planners::validatePlannerParams(out.planner_params);
     }
     bool gain_window_given = false;
     if (top.has("gain")) {

@@ -17,6 +17,47 @@ YAML::Node loadYamlFile(const std::string& path) {
   }
 }
 
+void applySetting(YAML::Node root, const std::string& key, const std::string& value,
+                  const std::string& source) {
+  if (key.empty() || key.front() == '.' || key.back() == '.' ||
+      key.find("..") != std::string::npos) {
+    throw ConfigError(source + ": setting '" + key +
+                      "': expected a dotted key such as "
+                      "planner.max_extension");
+  }
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": setting " + key + "=" + value + ": invalid YAML value");
+  }
+  if (!root.IsMap() && !root.IsNull()) {
+    throw ConfigError(source + ": setting " + key + ": the file is not a mapping");
+  }
+  // Node handles alias the tree, so assigning to the last one writes into `root`.
+  std::vector<YAML::Node> chain{root};
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (dot == std::string::npos) {
+      chain.back()[part] = parsed;
+      return;
+    }
+    YAML::Node next = chain.back()[part];
+    if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
+      throw ConfigError(source + ": setting " + key + ": '" + key.substr(0, dot) +
+                        "' is not a section");
+    }
+    if (!next.IsDefined() || next.IsNull()) {
+      chain.back()[part] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[part];
+    }
+    chain.push_back(next);
+    start = dot + 1;
+  }
+}
+
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (!node_.IsMap()) {
@@ -96,6 +137,12 @@ std::vector<std::string> YamlMap::strings(const std::string& key,
     if (!n[i].IsScalar()) fail(key + "[" + std::to_string(i) + "]", "expected a string");
     out.push_back(n[i].Scalar());
   }
+  return out;
+}
+
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.as<std::string>());
   return out;
 }
 

@@ -22,6 +22,8 @@ class YamlMap {
   YamlMap(const YAML::Node& node, std::string file, std::string path);
 
   bool has(const std::string& key) const;
+  /// The mapping's keys in the file's order.
+  std::vector<std::string> keys() const;
   double number(const std::string& key, double fallback);
   double number(const std::string& key);
   bool boolean(const std::string& key, bool fallback);
@@ -58,6 +60,14 @@ class YamlMap {
 
 /// Loads a YAML file. @throws InputError naming the file when it is missing or malformed.
 YAML::Node loadYamlFile(const std::string& path);
+
+/// Sets the dotted key `key` (e.g. "planner.max_extension") of the mapping `root` to `value`,
+/// parsed as YAML (so "1.5", "true" and "[1, 2, 3]" keep their types), creating missing
+/// mappings on the way. The strict readers then reject a key that does not exist.
+/// @throws ConfigError naming `source` and the key when a part of the path is not a mapping or
+/// the value is not valid YAML.
+void applySetting(YAML::Node root, const std::string& key, const std::string& value,
+                  const std::string& source);
 
 }  // namespace gg::config
 

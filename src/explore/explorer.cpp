@@ -1,5 +1,6 @@
 #include "gg/explore/explorer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -171,7 +172,14 @@ void Explorer::Impl::feelContact(const Vec2& at) {
   }
   map->setCells(free, CellState::kFree, /*update_inner=*/false);
   map->setCells(occupied, CellState::kOccupied, /*update_inner=*/false);
+  // Each voxel once: the robot may press against the same rail many times. Cell centres of one
+  // voxel are bit-identical, so sorting and dropping equal neighbours removes the repeats.
   contacts.insert(contacts.end(), occupied.begin(), occupied.end());
+  const auto less = [](const Vec3& a, const Vec3& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  std::sort(contacts.begin(), contacts.end(), less);
+  contacts.erase(std::unique(contacts.begin(), contacts.end()), contacts.end());
 }
 
 void Explorer::Impl::sampleCoverage() {

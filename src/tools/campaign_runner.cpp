@@ -87,6 +87,10 @@ pid_t spawnExplore(const std::string& exe, const bench::Campaign& c, const bench
                                 "--gain", r.method,  "--seed",       std::to_string(r.seed),
                                 "--out",  dir,       "--no-pictures"};
   if (c.shadow_gain) args.push_back("--shadow-gain");
+  for (const auto& [key, value] : r.settings) {
+    args.push_back("--set");
+    args.push_back(key + "=" + value);
+  }
   if (!c.save_snapshots.empty()) {
     args.push_back("--save-snapshots");
     args.push_back(c.save_snapshots);

@@ -1,6 +1,7 @@
 #include "coverage_logs.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -119,17 +120,36 @@ void addProgress(const std::string& dir, double period, bench::LogRun& run) {
       throw InputError((fs::path(dir) / "coverage.csv").string() + ": malformed row '" + line +
                        "'");
     }
+    char* end = nullptr;
+    const double t_s = std::strtod(t.c_str(), &end);
+    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(t_s)) {
+      throw InputError((fs::path(dir) / "coverage.csv").string() + ": time '" + t +
+                       "' is not a number");
+    }
     last = {{"time REAL", t},
             {"observed_coverage REAL", observed},
             {"explored_volume REAL", volume},
             {"distance REAL", distance}};
-    last_taken = std::stod(t) + 1e-9 >= next;
+    last_taken = t_s + 1e-9 >= next;
     if (!last_taken) continue;
-    next = std::stod(t) + period;
+    next = t_s + period;
     run.progress.push_back(last);
   }
   // The run's final state is always a sample, whatever the period.
   if (!last_taken) run.progress.push_back(last);
+}
+
+// Whether every value of the sweep axis `key` is a number (a REAL parameter; else TEXT).
+bool sweepIsNumeric(const bench::Campaign& c, const std::string& key) {
+  for (const bench::SweepAxis& a : c.sweep) {
+    if (a.key != key) continue;
+    for (const std::string& v : a.values) {
+      char* end = nullptr;
+      std::strtod(v.c_str(), &end);
+      if (v.empty() || end != v.c_str() + v.size()) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -142,11 +162,19 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
                                const std::vector<std::string>& roots) {
   CoverageLogs out;
   const std::vector<bench::CampaignRun> runs = campaign.runs();
-  const std::vector<std::string> worlds = campaign.worlds();
-  for (std::size_t w = 0; w < worlds.size(); ++w) {
-    const config::ExploreFile f = config::loadExploreFile(campaign.configs[w]);
+  for (const bench::CampaignExperiment& x : campaign.experiments()) {
+    const std::string& config = campaign.configs[x.config];
+    const config::ExploreFile f = config::loadExploreFile(config, x.settings);
     bench::LogExperiment e;
-    e.name = worlds[w];
+    e.name = x.name;
+    // The sweep's values: Planner Arena's problem parameters (columns after the fixed ones).
+    for (const auto& [key, value] : x.settings) {
+      std::string name = key;
+      for (char& ch : name) {
+        if (ch == '.' || ch == '-') ch = '_';
+      }
+      e.parameters[name + (sweepIsNumeric(campaign, key) ? " REAL" : " TEXT")] = value;
+    }
     const double sim_cap = campaign.max_sim_time_s.value_or(f.config.loop.max_sim_time_s);
     e.parameters["map_resolution REAL"] = bench::formatReal(f.config.map.resolution);
     e.parameters["window_half_x REAL"] = bench::formatReal(f.config.gain.window_half_extent_m.x());
@@ -156,8 +184,9 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
     e.parameters["max_sim_time REAL"] = bench::formatReal(sim_cap);
     e.host = hostName();
     e.date = nowUtc();
-    e.setup = "graphgain exploration campaign '" + campaign.name +
-              "'\nconfig: " + campaign.configs[w] + "\nworld: " + f.world + "\n";
+    e.setup = "graphgain exploration campaign '" + campaign.name + "'\nconfig: " + config +
+              "\nworld: " + f.world + "\n";
+    for (const auto& [key, value] : x.settings) e.setup += "set: " + key + "=" + value + "\n";
     e.cpuinfo = cpuInfo();
     e.max_time_s = campaign.timeout_s;
     e.max_mem_mb = 0.0;
@@ -170,7 +199,7 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
       p.common["shadow_gain"] = campaign.shadow_gain ? "1" : "0";
       p.has_progress = true;
       for (const bench::CampaignRun& r : runs) {
-        if (r.world != worlds[w] || r.method != method) continue;
+        if (r.world != x.name || r.method != method) continue;
         std::optional<RunRecord> rec;
         std::string dir;
         for (const std::string& root : roots) {

@@ -115,6 +115,7 @@ Command addExploreCommand(CLI::App& app) {
       "global relocation, LiDAR; writes metrics.json, CSV data, map.bt and pictures");
   struct Options {
     std::string config, gain, out = "out/explore", snapshots, problems;
+    std::vector<std::string> settings;
     unsigned seed = 1;
     double max_sim_time = 0.0;
     bool shadow = false, no_pictures = false;
@@ -126,6 +127,9 @@ Command addExploreCommand(CLI::App& app) {
   cmd->add_option("--gain", o->gain, "Deciding gain: graph | unknown (overrides the file)")
       ->check(CLI::IsMember({"graph", "unknown"}));
   cmd->add_option("--seed", o->seed, "Planner seed (overrides the file)");
+  cmd->add_option("--set", o->settings,
+                  "Override a key of the config: KEY=VALUE with a dotted key, e.g. "
+                  "planner.max_extension=1.5 (repeatable)");
   cmd->add_option("--out", o->out, "Output folder (created if missing)");
   cmd->add_flag("--shadow-gain", o->shadow,
                 "Also evaluate the other gain on every tree (timed, not deciding)");
@@ -143,7 +147,9 @@ Command addExploreCommand(CLI::App& app) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const SnapshotPlan snapshots = parseSnapshots(o->snapshots, "--snapshots");
     const SnapshotPlan problems = parseSnapshots(o->problems, "--save-snapshots");
-    config::ExploreFile file = config::loadExploreFile(o->config);
+    config::Settings settings;
+    for (const std::string& s : o->settings) settings.push_back(config::parseSetting(s));
+    config::ExploreFile file = config::loadExploreFile(o->config, settings);
     explore::ExploreConfig& c = file.config;
     if (!o->gain.empty()) c.gain.method = gain::parseGainMethod(o->gain);
     if (cmd->count("--seed") > 0) c.seed = o->seed;
@@ -207,6 +213,7 @@ Command addExploreCommand(CLI::App& app) {
       }
       p.exploration_direction = v.inputs.exploration_direction;
       p.viewpoint = v.viewpoint;
+      p.settings = settings;
       const fs::path dir = out / "problems" / p.name();
       fs::create_directories(dir);
       // problem.yaml last: a folder without it is not a problem.
@@ -229,9 +236,10 @@ Command addExploreCommand(CLI::App& app) {
     info.config_file = o->config;
     info.seed = c.seed;
     info.shadow_gain = c.shadow_gain;
-    info.config_hash =
-        fnv1a(method + "|" + std::to_string(c.seed) + "|" + std::to_string(c.loop.max_sim_time_s),
-              fnv1a(config_text));
+    std::string run_key =
+        method + "|" + std::to_string(c.seed) + "|" + std::to_string(c.loop.max_sim_time_s);
+    for (const auto& [key, value] : settings) run_key += "|" + key + "=" + value;
+    info.config_hash = fnv1a(run_key, fnv1a(config_text));
     writeFileAtomic((out / "coverage.csv").string(), coverageCsv(r));
     writeFileAtomic((out / "trajectory.csv").string(), trajectoryCsv(r));
     writeFileAtomic((out / "iterations.csv").string(), iterationsCsv(r));

@@ -47,10 +47,8 @@ int runPlannerBench(const PlannerBenchOptions& o) {
                       ": no problems (list folders under `problems:` or give --problems)");
   }
   // The settings of every problem: the explore config it was saved with, found by file hash.
-  std::map<std::uint64_t, std::pair<std::string, config::ExploreFile>> configs;
-  for (const std::string& e : c.explore_configs) {
-    configs.emplace(fnv1a(fileBytes(e)), std::make_pair(e, config::loadExploreFile(e)));
-  }
+  std::map<std::uint64_t, std::string> configs;
+  for (const std::string& e : c.explore_configs) configs.emplace(fnv1a(fileBytes(e)), e);
   const std::vector<std::string> dirs = config::findPlannerProblems(c.problems);
   // Every problem is read before any runs, so that a broken one fails fast.
   std::vector<bench::PlannerProblem> problems;
@@ -88,7 +86,9 @@ int runPlannerBench(const PlannerBenchOptions& o) {
                    problems.size(), p.name().c_str());
       continue;
     }
-    const explore::ExploreConfig& ec = configs.at(p.config_hash).second.config;
+    // The run's --set overrides (a campaign's sweep) apply on top of the file.
+    const explore::ExploreConfig ec =
+        config::loadExploreFile(configs.at(p.config_hash), p.settings).config;
     const map::OccupancyMap map = map::OccupancyMap::fromFile(
         (fs::path(dirs[i]) / p.map_file).string(), ec.map, p.frame_origin);
     if (map.resolution() != p.resolution) {

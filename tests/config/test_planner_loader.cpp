@@ -176,12 +176,18 @@ TEST(PlannerLoaderTest, BadKeysTypesAndValuesAreNamed) {
   expectError("hull: {narrow_gap_measure: [chain]}\n", "hull.narrow_gap_measure");
   expectError("planner: {window_half_x: [1, 2]}\n", "planner.window_half_x");
   expectError("planer: {}\n", "planer: unknown key");
-  // Unknown planner parameters are OMPL's to reject.
-  const PlannerFile f = loadPlannerFile(writeTemp("typo.yaml", "planner: {window_half: 3}\n"));
+  // Planner parameters are checked against ExplorationRRG's declareParam names and setters
+  // when the file is read (a campaign fails before any run builds a planner).
+  expectError("planner: {window_half: 3}\n", "planner.window_half: unknown parameter");
+  expectError("planner: {max_extension: -1}\n", "planner.max_extension: value '-1'");
+  expectError("planner: {max_new_nodes: many}\n", "planner.max_new_nodes");
+  // The names OMPL's ParamSet knows are exactly what the loader accepts.
+  const PlannerFile f =
+      loadPlannerFile(writeTemp("fine.yaml", "planner: {max_extension: 2.5, goal_bias: 0.1}\n"));
   auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
   space->setBounds(-1.0, 1.0);
   planners::ExplorationRRG planner(std::make_shared<ompl::base::SpaceInformation>(space));
-  EXPECT_FALSE(planner.params().setParams(f.planner_params, false));
+  EXPECT_TRUE(planner.params().setParams(f.planner_params, false));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `graphgain bench explore|merge` end to end: a tiny campaign through ompl_benchmark_statistics,
-# Planner Arena's schema, resuming, 2 shards merged = the unsharded campaign, a timeout recorded
-# as a row with its status, bad input, and the report.
+# Planner Arena's schema, resuming, 2 shards merged = the unsharded campaign, a timeout and a
+# crash recorded as rows with their status, a parameter sweep, bad input, and the report.
 # Usage: test_bench_cli.sh GRAPHGAIN SOURCE_DIR OUT_DIR
 set -uo pipefail
 gg="$1"; src="$2"; out="$3"
@@ -48,7 +48,29 @@ grep -q "not recorded yet" "$out/half.log" || fail "missing-run message: $(cat "
   || fail "timeout campaign exited $?: $(cat "$out/timeout.log")"
 $check schema "$out/timeout/coverage.db" 1 4 || fail "timeout row"
 
-# 5. Bad input: a clear message, exit 2, no database.
+# 5. A crash (the second run killed by SIGSEGV while it explores) is a row with status Crash
+#    (7), and the first run is kept; the two runs are the sweep's two experiments.
+"$gg" bench explore --campaign "$data/campaign_crash.yaml" --out "$out/crash" >"$out/crash.log" 2>&1 &
+bench_pid=$!
+victim=""
+for _ in $(seq 1 600); do
+  victim=$(pgrep -f "$out/crash/runs/railing_room_v2/graph_s1" | head -1)
+  [ -n "$victim" ] && break
+  sleep 0.1
+done
+[ -n "$victim" ] || { kill $bench_pid; fail "the second run never started: $(cat "$out/crash.log")"; }
+sleep 1
+kill -SEGV "$victim"
+wait $bench_pid || fail "crash campaign exited $?: $(cat "$out/crash.log")"
+$check schema "$out/crash/coverage.db" 2 5 7 || fail "crash row"
+/usr/bin/python3 - "$out/crash/coverage.db" <<'PY' || fail "sweep parameters"
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+rows = db.execute("SELECT name, loop_max_sim_time_s FROM experiments ORDER BY id").fetchall()
+assert rows == [("railing_room_v1", 3.0), ("railing_room_v2", 1000.0)], rows
+PY
+
+# 6. Bad input: a clear message, exit 2, no database.
 printf 'name: bad\nworlds: [explore_two_rooms_run.yaml]\nseeds: [1]\nmethod: [graph]\n' >"$out/bad.yaml"
 cp "$data/explore_two_rooms_run.yaml" "$data/explore_two_rooms.yaml" "$out/"
 "$gg" bench explore --campaign "$out/bad.yaml" --out "$out/bad" >"$out/bad.log" 2>&1
@@ -60,7 +82,7 @@ grep -q "method" "$out/bad.log" || fail "unknown key not named: $(cat "$out/bad.
 [ $? -eq 2 ] || fail "bad shard: exit status"
 grep -q "shard" "$out/bad2.log" || fail "bad shard not named"
 
-# 6. The report draws from the database alone.
+# 7. The report draws from the database alone.
 if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
   "$src/scripts/report" "$out/all" >"$out/report.log" 2>&1 || fail "report exited $?: $(cat "$out/report.log")"
   for f in summary.md coverage_vs_time.png exploration_time.png distance.png gain_time.png; do

@@ -4,16 +4,35 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gg::bench {
 
+/// Explore-config settings (dotted key, YAML value), as `graphgain explore --set` takes them.
+using Settings = std::vector<std::pair<std::string, std::string>>;
+
+/// One axis of a parameter sweep: an explore-config key and the values it takes.
+struct SweepAxis {
+  std::string key;                  ///< Dotted key, e.g. "planner.max_extension".
+  std::vector<std::string> values;  ///< YAML scalars as written.
+};
+
+/// One experiment of a campaign: a world (explore config) with one combination of the sweep.
+struct CampaignExperiment {
+  std::size_t config = 0;  ///< Index into Campaign::configs.
+  /// "<world>" without a sweep, "<world>_v<k>" (k = 1, 2, ... over the combinations) with one.
+  std::string name;
+  Settings settings;  ///< The sweep's values for this experiment (empty without a sweep).
+};
+
 /// One exploration of a campaign: a `graphgain explore` process.
 struct CampaignRun {
   std::string config;  ///< Explore config (absolute path).
-  std::string world;   ///< Experiment name: the config's file stem.
+  std::string world;   ///< Experiment name (see CampaignExperiment::name).
   std::string method;  ///< graph | unknown.
   int seed = 1;
+  Settings settings;  ///< Passed as `--set key=value`.
   /// Directory of the run below the campaign's `runs/`: "<world>/<method>_s<seed>".
   std::string id() const;
 };
@@ -31,13 +50,19 @@ struct Campaign {
   /// Passed to every run as `--save-snapshots`: the local iterations whose planning problems
   /// the runs save for `graphgain bench planner` (a list "3,10" or "every:N"); empty: none.
   std::string save_snapshots;
+  /// A parameter sweep: every combination of the axes' values (the first axis varies slowest)
+  /// is its own experiment of every world, with the values as experiment parameters.
+  std::vector<SweepAxis> sweep;
 
   /// @throws gg::ConfigError naming every invalid field (prefix `campaign`).
   void validate() const;
-  /// Every run, world-major, then method, then seed (the order of the logs and of sharding).
+  /// Every run, experiment-major, then method, then seed (the order of the logs and of
+  /// sharding).
   std::vector<CampaignRun> runs() const;
-  /// The experiment names (config stems), in the order of `configs`.
+  /// The config stems, in the order of `configs`.
   std::vector<std::string> worlds() const;
+  /// World-major, then the sweep's combinations.
+  std::vector<CampaignExperiment> experiments() const;
 };
 
 /// A slice of a campaign's runs for one job of a job array: run k belongs to shard

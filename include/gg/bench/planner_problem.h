@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gg/common/exploration_tree.h"
@@ -26,11 +27,13 @@ struct PlannerProblem {
   std::string world;              ///< The ground truth's name.
   std::string config_file;        ///< The exploration config, as given to graphgain explore.
   std::uint64_t config_hash = 0;  ///< FNV-1a of that file's bytes (it holds the settings).
-  std::string method;             ///< The deciding gain of the run ("graph" | "unknown").
-  unsigned seed = 1;              ///< The run's seed.
-  int iteration = 0;              ///< The loop iteration.
-  double sim_time_s = 0.0;        ///< Simulated time of the iteration.
-  Vec3 sensor = Vec3::Zero();     ///< The robot's sensor position (the root).
+  /// `graphgain explore --set` overrides of that file (a campaign's sweep), in order.
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::string method;          ///< The deciding gain of the run ("graph" | "unknown").
+  unsigned seed = 1;           ///< The run's seed.
+  int iteration = 0;           ///< The loop iteration.
+  double sim_time_s = 0.0;     ///< Simulated time of the iteration.
+  Vec3 sensor = Vec3::Zero();  ///< The robot's sensor position (the root).
   double yaw = 0.0;
   double ground_z = 0.0;  ///< The ground under the robot (sensor height below the sensor).
   Aabb bounds;            ///< The state space the exploration planned in.

@@ -33,6 +33,12 @@ struct LocalStageConfig {
   double time_limit_s = 30.0;
 };
 
+/// Checks planner parameters (declareParam names, as YAML gives them) against ExplorationRRG:
+/// every key must be one of its parameters and every value acceptable to its setter, so that a
+/// config file fails when it is read, not when a run builds its planner.
+/// @throws gg::ConfigError naming `planner.<key>` and the problem.
+void validatePlannerParams(const std::map<std::string, std::string>& params);
+
 /// The outcome of one local planning iteration.
 struct LocalPlan {
   enum class Status {
