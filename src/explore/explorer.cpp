@@ -6,6 +6,7 @@
 
 #include "explorer_impl.h"
 
+#include "gg/explore/contact_sensing.h"
 #include "gg/map/robot_footprint.h"
 
 namespace gg::explore {
@@ -148,28 +149,10 @@ void Explorer::Impl::feelContact(const Vec2& at) {
   // below the ground of a pit), so the planner stops choosing the same motion. Without it a
   // rail too thin for a LiDAR voxel, or a step in the blind zone, made the robot collide again
   // at every iteration, without simulated time advancing.
-  const world::DenseGrid& g = truth.grid();
-  const double r = config.robot.footprintRadius();
-  const double res = g.resolution();
-  const double z_lo = pose.ground_z - config.robot.max_step - map->resolution();
-  const double z_hi = pose.ground_z + config.robot.ground_clearance + config.robot.body_height;
-  std::vector<Vec3> free, occupied;
-  for (double z = z_lo + 0.5 * res; z < z_hi; z += res) {
-    for (double y = at.y() - r; y <= at.y() + r; y += res) {
-      for (double x = at.x() - r; x <= at.x() + r; x += res) {
-        const auto l = g.localIndex(Vec3(x, y, z));
-        if (!l) continue;
-        const Vec3 c = g.cellCenter(*l);
-        if ((c.head<2>() - at).norm() > r + 0.5 * res) continue;
-        const CellState s = g.at(*l);
-        if (s == CellState::kOccupied && c.z() > pose.ground_z + config.robot.ground_clearance) {
-          occupied.push_back(c);
-        } else if (s == CellState::kFree && c.z() < pose.ground_z) {
-          free.push_back(c);
-        }
-      }
-    }
-  }
+  const Contact contact =
+      senseContact(truth.grid(), config.robot, pose.ground_z, map->resolution(), at);
+  const std::vector<Vec3>& free = contact.free;
+  const std::vector<Vec3>& occupied = contact.occupied;
   map->setCells(free, CellState::kFree, /*update_inner=*/false);
   map->setCells(occupied, CellState::kOccupied, /*update_inner=*/false);
   // Each voxel once: the robot may press against the same rail many times. Cell centres of one

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gg/config/world_loader.h"
+#include "gg/explore/contact_sensing.h"
 #include "gg/explore/frontiers.h"
 #include "gg/explore/global_graph.h"
 #include "gg/explore/robot_driver.h"
@@ -186,6 +187,46 @@ TEST(Frontiers, FindsUnknownNextToFreeAndNotNextToOccupied) {
   for (const Frontiers::Frontier& p : f.list()) {
     EXPECT_GT((p.position.head<2>() - Vec2(5.2, 1.0)).norm(), 3.0);
   }
+}
+
+// A refused step reports the truth's obstacle cells the body would meet (above the ground
+// clearance, up to the body's top, inside the footprint disc) and the free cells of a pit below
+// the ground; nothing below the clearance, nothing outside the disc.
+TEST(ContactSensing, ReportsWhatTheBodyAndWheelsWouldMeet) {
+  world::DenseGrid g(0.1, Vec3(-2, -2, -1), Vec3(3, 2, 2), CellState::kFree);
+  const auto set = [&g](const Vec3& lo, const Vec3& hi, CellState s) {
+    for (double z = lo.z() + 0.05; z < hi.z(); z += 0.1)
+      for (double y = lo.y() + 0.05; y < hi.y(); y += 0.1)
+        for (double x = lo.x() + 0.05; x < hi.x(); x += 0.1) g.set(*g.localIndex(Vec3(x, y, z)), s);
+  };
+  set(Vec3(-2, -2, -1), Vec3(3, 2, 0), CellState::kOccupied);           // the floor, ground at 0
+  set(Vec3(1.0, -2, 0.5), Vec3(1.1, 2, 0.6), CellState::kOccupied);     // a thin rail at 0.5 m
+  set(Vec3(0.9, 0.1, 0.1), Vec3(1.0, 0.2, 0.2), CellState::kOccupied);  // below the clearance
+  set(Vec3(-1.0, -2, -0.3), Vec3(-0.5, 2, 0), CellState::kFree);        // a pit
+  map::RobotConfig robot;  // cylinder r 0.3, clearance 0.2, body 0.4, step 0.2
+  const Contact rail = senseContact(g, robot, 0.0, 0.3, Vec2(1.05, 0.0));
+  ASSERT_FALSE(rail.occupied.empty());
+  EXPECT_TRUE(rail.free.empty());
+  bool centre = false;
+  for (const Vec3& c : rail.occupied) {
+    EXPECT_NEAR(c.x(), 1.05, 1e-9);  // only the rail
+    EXPECT_NEAR(c.z(), 0.55, 1e-9);
+    EXPECT_LE(std::abs(c.y()), robot.footprintRadius() + 0.05 + 1e-9);
+    centre = centre || std::abs(c.y() - 0.05) < 1e-9;
+  }
+  EXPECT_TRUE(centre);
+  // In front of the pit: its free cells, from the ground down to max_step + one map voxel.
+  const Contact pit = senseContact(g, robot, 0.0, 0.3, Vec2(-0.75, 0.0));
+  EXPECT_TRUE(pit.occupied.empty());
+  ASSERT_FALSE(pit.free.empty());
+  for (const Vec3& c : pit.free) {
+    EXPECT_LT(c.z(), 0.0);
+    EXPECT_GE(c.z(), -0.3);
+    EXPECT_LE((c.head<2>() - Vec2(-0.75, 0.0)).norm(), robot.footprintRadius() + 0.05 + 1e-9);
+  }
+  // Open floor: nothing to report.
+  const Contact open = senseContact(g, robot, 0.0, 0.3, Vec2(2.2, 0.0));
+  EXPECT_TRUE(open.occupied.empty() && open.free.empty());
 }
 
 }  // namespace
