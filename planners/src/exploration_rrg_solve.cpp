@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -125,6 +126,9 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     return ob::PlannerStatus::INVALID_START;
   }
   checkValidity();
+  // The map does not change during solve(): its motion checks share one memo of voxel states.
+  std::optional<map::StateClassifier::MemoScope> memo;
+  if (classifier_ != nullptr) memo.emplace(classifier_->checker().classifier());
   pinned_ = ranker_ && classifier_ != nullptr && adapter_->planar();
   if (nodes_.empty()) {
     const ob::State* start = pis_.nextStart();

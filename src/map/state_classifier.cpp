@@ -123,8 +123,41 @@ namespace {
 
 // The memo of the motion check running on this thread, or null outside classifyMotion.
 thread_local detail::CellMemo* active_memo = nullptr;
+// The memo of a MemoScope alive on this thread and the map it is for (null: none).
+thread_local detail::CellMemo* scope_memo = nullptr;
+thread_local const OccupancyMap* scope_map = nullptr;
+
+// One solve's voxels: 2^16 slots (1 MiB), started over when three quarters full.
+detail::CellMemo& solveMemo() {
+  thread_local detail::CellMemo memo(16, /*reset_when_full=*/true);
+  return memo;
+}
+
+// Sets this thread's active memo for the lifetime of the object.
+struct ActiveMemo {
+  explicit ActiveMemo(detail::CellMemo* m) : previous(active_memo) { active_memo = m; }
+  ~ActiveMemo() { active_memo = previous; }
+  ActiveMemo(const ActiveMemo&) = delete;
+  ActiveMemo& operator=(const ActiveMemo&) = delete;
+  detail::CellMemo* previous;
+};
 
 }  // namespace
+
+StateClassifier::MemoScope::MemoScope(const StateClassifier& classifier) {
+  // Nested scopes, or a classifier with its fast paths off, keep the per-motion memo.
+  if (scope_memo != nullptr || !classifier.fast_paths_) return;
+  active_ = true;
+  scope_memo = &solveMemo();
+  scope_memo->reset();
+  scope_map = &classifier.map_;
+}
+
+StateClassifier::MemoScope::~MemoScope() {
+  if (!active_) return;
+  scope_memo = nullptr;
+  scope_map = nullptr;
+}
 
 CellState StateClassifier::cell(const octomap::OcTreeKey& key) const {
   if (active_memo == nullptr) return map_.cellState(key);
@@ -267,18 +300,19 @@ StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z,
 }
 
 StateResult StateClassifier::classify(const Vec3& p, double yaw) const {
+  const bool scoped = scope_memo != nullptr && scope_map == &map_;
+  const ActiveMemo activate(scoped ? scope_memo : active_memo);
   return classifyAt(p.x(), p.y(), p.z() - robot_.sensor_height, yaw);
 }
 
 MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, double yaw) const {
   // The map does not change during the call (see the class comment), so the samples share one
   // memo of voxel states; it lives on this thread and is reset for every motion.
-  thread_local detail::CellMemo memo;
-  memo.reset();
-  struct Activate {
-    explicit Activate(detail::CellMemo* m) { active_memo = m; }
-    ~Activate() { active_memo = nullptr; }
-  } activate(fast_paths_ ? &memo : nullptr);
+  // Inside a MemoScope for this map, the motions of the whole solve share the scope's memo.
+  thread_local detail::CellMemo memo(11, /*reset_when_full=*/false);
+  const bool scoped = scope_memo != nullptr && scope_map == &map_;
+  if (!scoped) memo.reset();
+  const ActiveMemo activate(scoped ? scope_memo : fast_paths_ ? &memo : nullptr);
   MotionResult out;
   const double length = (to - from).head<2>().norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / motion_step_)));

@@ -153,6 +153,32 @@ TEST_F(ClassifierTest, FastPathsNeverChangeAClassification) {
   }
 }
 
+// A solve-wide memo (MemoScope) gives every motion and state the classification of an exact
+// classifier, across many motions (the memo fills and starts over), and a scope for another
+// map does not leak into this one.
+TEST_F(ClassifierTest, MemoScopeNeverChangesAClassification) {
+  StateClassifier scoped(map_, RobotConfig()), exact(map_, RobotConfig());
+  exact.setFastPaths(false);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.5, 7.0), yaw(-M_PI, M_PI);
+  OccupancyMap other(MapConfig{});
+  StateClassifier other_classifier(other, RobotConfig());
+  for (const bool foreign : {false, true}) {
+    const StateClassifier::MemoScope scope(foreign ? other_classifier : scoped);
+    for (int i = 0; i < 3000; ++i) {
+      const Vec3 a(u(rng), u(rng), 0.75), b(u(rng), u(rng), 0.75);
+      const double h = yaw(rng);
+      const MotionResult f = scoped.classifyMotion(a, b, h), e = exact.classifyMotion(a, b, h);
+      ASSERT_EQ(f.state, e.state) << a.transpose() << " -> " << b.transpose();
+      ASSERT_EQ(f.fraction, e.fraction);
+      ASSERT_EQ(f.last_valid, e.last_valid);
+      const StateResult fs = scoped.classify(a, h), es = exact.classify(a, h);
+      ASSERT_EQ(fs.state, es.state) << a.transpose();
+      ASSERT_EQ(fs.reason, es.reason) << a.transpose();
+    }
+  }
+}
+
 TEST_F(ClassifierTest, WindowGivesOutsideWindow) {
   classifier_->setWindow(Window{Vec2(0.0, 0.0), Vec2(2.0, 2.0)});
   EXPECT_EQ(at(1.9, 0.0), StateClass::kFree);

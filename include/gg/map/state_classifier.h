@@ -109,6 +109,21 @@ class StateClassifier {
   /// benchmarks compare the two.
   void setFastPaths(bool on) { fast_paths_ = on; }
 
+  /// While alive, the motion checks of this thread on this classifier share one memo of voxel
+  /// states (cleared when full) instead of one per motion: for a planner's solve(), whose
+  /// motions share their nodes' footprints. The map must not change while a scope is alive.
+  /// Results are the same with or without it. Nested scopes are no-ops.
+  class MemoScope {
+   public:
+    explicit MemoScope(const StateClassifier& classifier);
+    ~MemoScope();
+    MemoScope(const MemoScope&) = delete;
+    MemoScope& operator=(const MemoScope&) = delete;
+
+   private:
+    bool active_ = false;
+  };
+
   /// Classifies the robot standing at (x, y), with ground searched near `ref_ground_z`.
   StateResult classifyAt(double x, double y, double ref_ground_z, double yaw = 0.0) const;
   /// Classifies a state given by its sensor position (reference ground = z - sensor_height).
