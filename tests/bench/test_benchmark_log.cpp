@@ -152,9 +152,11 @@ TEST(Campaign, ValidatesEveryField) {
 }
 
 TEST(Campaign, ShippedCampaignsLoad) {
-  for (const char* name : {"/campaigns/demo.yaml"}) {
+  const std::pair<const char*, std::size_t> shipped[] = {{"/campaigns/demo.yaml", 18},
+                                                         {"/campaigns/acceptance.yaml", 30}};
+  for (const auto& [name, runs] : shipped) {
     const Campaign c = config::loadCampaign(std::string(GG_CONFIGS_DIR) + name);
-    EXPECT_EQ(c.runs().size(), 18U);
+    EXPECT_EQ(c.runs().size(), runs) << name;
   }
   EXPECT_THROW(config::loadCampaign(std::string(GG_CONFIGS_DIR) + "/campaigns/missing.yaml"),
                InputError);

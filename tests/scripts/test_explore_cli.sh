@@ -65,4 +65,19 @@ check_bad bad_explore_start_in_wall "start"
 check_bad bad_explore_start_outside "outside"
 "$gg" explore --config "$data/explore_two_rooms_run.yaml" --snapshots every:x --out "$out/snap" \
   >"$out/snap.log" 2>&1 && fail "--snapshots every:x accepted"
+"$gg" explore --config "$data/explore_two_rooms_run.yaml" --save-snapshots 1,,2 --out "$out/snap2" \
+  >"$out/snap2.log" 2>&1 && fail "--save-snapshots 1,,2 accepted"
+# --set: a key of the file by its dotted path, with the file's checks.
+for bad in robot.no_such_key=1 loop.max_speed_mps=-2 planner.max_extenson=1 robot.radius; do
+  "$gg" explore --config "$data/explore_two_rooms_run.yaml" --set "$bad" --out "$out/set" \
+    --no-pictures >"$out/set.log" 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "--set $bad: exit status $rc, expected 2"
+  grep -q "${bad%%=*}" "$out/set.log" || fail "--set $bad not named: $(cat "$out/set.log")"
+  [ -e "$out/set/metrics.json" ] && fail "--set $bad: metrics.json written"
+done
+"$gg" explore --config "$data/explore_two_rooms_run.yaml" --set loop.max_sim_time_s=3 \
+  --no-pictures --out "$out/set_ok" >"$out/set_ok.log" 2>&1 || fail "--set loop.max_sim_time_s=3 failed"
+grep -q '"termination_reason": "sim_time_cap"' "$out/set_ok/metrics.json" \
+  || fail "--set did not reach the loop: $(grep termination "$out/set_ok/metrics.json")"
 echo "explore CLI: all checks passed"
