@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include <CLI/CLI.hpp>
+#include <ompl/util/Console.h>
 
 #include "gg/common/error.h"
 
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
   commands["explore"] = gg::tools::addExploreCommand(app);
   commands["bench"] = gg::tools::addBenchCommand(app);
   CLI11_PARSE(app, argc, argv);
+  // OMPL's informational output (parameter settings, planner set-up) would bury the tools' own;
+  // warnings and errors still show.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const std::string name = app.get_subcommands().front()->get_name();
   try {
     return commands.at(name)();
