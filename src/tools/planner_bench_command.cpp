@@ -89,8 +89,10 @@ int runPlannerBench(const PlannerBenchOptions& o) {
     // The run's --set overrides (a campaign's sweep) apply on top of the file.
     const explore::ExploreConfig ec =
         config::loadExploreFile(configs.at(p.config_hash), p.settings).config;
-    const map::OccupancyMap map = map::OccupancyMap::fromFile(
+    map::OccupancyMap map = map::OccupancyMap::fromFile(
         (fs::path(dirs[i]) / p.map_file).string(), ec.map, p.frame_origin);
+    // FCL prunes its descent on inner nodes: make them those of the leaves that were read.
+    map.updateInner();
     if (map.resolution() != p.resolution) {
       throw InputError(dirs[i] + ": " + p.map_file + " has resolution " +
                        std::to_string(map.resolution()) + " m, problem.yaml says " +
@@ -118,6 +120,9 @@ int runPlannerBench(const PlannerBenchOptions& o) {
     std::fprintf(stderr, "graphgain bench: [%zu/%zu] %s: %d planners x %d runs%s\n", i + 1,
                  problems.size(), p.name().c_str(), r.planners, c.runs,
                  r.skipped.empty() ? "" : " (no viewpoint: stock planners left out)");
+  }
+  if (logs.empty()) {
+    throw InputError("no problem could be benchmarked (none has a planner that applies)");
   }
   const std::string db = (out / "runtime.db").string();
   runBenchmarkStatistics(logs, db, (out / "runtime_db.log").string());
