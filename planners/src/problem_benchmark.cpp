@@ -1,5 +1,7 @@
 #include "gg/planners/problem_benchmark.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -115,6 +117,8 @@ ProblemBenchmarkResult benchmarkProblem(const ProblemBenchmarkInput& in) {
   ss.setPlanner(planners.front());  // so that ss.setup() allocates no default planner
 
   ot::Benchmark bm(ss, pr.name());
+  bm.addExperimentParameter("world", "TEXT", pr.world);
+  bm.addExperimentParameter("method", "TEXT", pr.method);
   bm.addExperimentParameter("iteration", "INTEGER", std::to_string(pr.iteration));
   bm.addExperimentParameter("sim_time", "REAL", real(pr.sim_time_s));
   bm.addExperimentParameter("window_half_x", "REAL", real(pr.window_half.x()));
@@ -152,6 +156,12 @@ ProblemBenchmarkResult benchmarkProblem(const ProblemBenchmarkInput& in) {
     run["hull time REAL"] = real(1e-3 * t.hull_ms);
     run["gain time REAL"] = real(1e-3 * (t.gain_ms + t.score_ms));
     run["ranking time REAL"] = real(1e-3 * t.total_ms);
+    // The tree's share of the run: growth, motion checks, seeds (the run's time minus rankings).
+    const auto time = run.find("time REAL");
+    if (time != run.end()) {
+      run["tree time REAL"] =
+          real(std::max(0.0, std::atof(time->second.c_str()) - 1e-3 * t.total_ms));
+    }
     run["rankings INTEGER"] = std::to_string(g.rankings());
     const gain::RankingResult& r = g.lastResult();
     run["hull vertices INTEGER"] = std::to_string(r.hull_vertices);

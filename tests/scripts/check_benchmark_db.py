@@ -34,7 +34,7 @@ EXPECTED = {
 RUNTIME_RUNS = ["id", "experimentid", "plannerid", "status", "time", "memory", "solved",
                 "graph_states", "graph_motions", "valid_segment_fraction", "expansion_failures",
                 "occupied_failures", "unknown_failures", "beyond_window_failures", "hull_time",
-                "gain_time", "ranking_time", "rankings", "best_gain", "best_score",
+                "gain_time", "ranking_time", "tree_time", "rankings", "best_gain", "best_score",
                 "hull_vertices", "viewpoint_distance"]
 RRG_DETERMINISTIC = ["graph_states", "graph_motions", "expansion_failures", "occupied_failures",
                      "unknown_failures", "beyond_window_failures", "rankings", "best_gain",
@@ -81,6 +81,9 @@ def runtime(path, problems, runs, planners):
     expected = dict(EXPECTED)
     expected["runs"] = RUNTIME_RUNS
     expected["progress"] = ["runid", "time", "graph_states", "expansion_failures"]
+    expected["experiments"] = EXPECTED["experiments"] + ["world", "method", "iteration",
+                                                         "window_half_x", "map_resolution",
+                                                         "robot_radius"]
     tables(db, path, expected)
     exps = [r[0] for r in db.execute("SELECT name FROM experiments")]
     assert len(exps) == problems, "%s: experiments %s, expected %d" % (path, exps, problems)
