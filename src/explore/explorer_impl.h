@@ -38,9 +38,12 @@ struct Explorer::Impl {
 
   // explorer_run.cpp
   void localIteration(IterationRecord& rec);
-  std::optional<Termination> globalIteration(IterationRecord& rec);
-  // A relocation toward the newest reachable global frontier, or nullopt.
-  std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from);
+  // escape: started by the watchdog, so the target lies beyond the sliding window if possible.
+  std::optional<Termination> globalIteration(IterationRecord& rec, bool escape);
+  // A relocation toward the newest reachable global frontier (beyond min_distance, if > 0), or
+  // nullopt.
+  std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from,
+                                                                           double min_distance);
   void snapshot(const IterationRecord& rec);
   // Removes the edges of a global path that the robot's map now shows blocked.
   void dropBlockedEdges(const std::vector<int>& path);

@@ -1,4 +1,5 @@
 // The exploration loop's stages: the run, a local iteration, a global relocation.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -105,14 +106,18 @@ void Explorer::Impl::snapshot(const IterationRecord& rec) {
   hooks->snapshot(view);
 }
 
-std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(int from) {
+std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(
+    int from, double min_distance) {
   // Newest frontier first: the global-graph node closest to it (x/y, same storey) that the robot
-  // is not already standing at and that A* reaches. A frontier without such a node is given up.
+  // is not already standing at and that A* reaches. A frontier without such a node is given up;
+  // one within min_distance (beyond the clean radius) is skipped and kept.
   const Vec2 robot = graph.nodes()[from].head<2>();
   for (const Frontiers::Frontier& f : frontiers.list()) {
     const int node =
         graph.nearestWithin(f.position, config.loop.frontier_reach_m, config.robot.max_step + 0.5);
-    if (node >= 0 && (graph.nodes()[node].head<2>() - robot).norm() > config.loop.clean_radius_m) {
+    const double d = node >= 0 ? (graph.nodes()[node].head<2>() - robot).norm() : 0.0;
+    if (node >= 0 && d > config.loop.clean_radius_m && d <= min_distance) continue;
+    if (node >= 0 && d > config.loop.clean_radius_m) {
       std::vector<int> path = graph.shortestPath(from, node);
       if (!path.empty()) return std::make_pair(Candidate{node, f.iteration, 0.0}, std::move(path));
     }
@@ -121,18 +126,35 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
   return std::nullopt;
 }
 
-std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec) {
+std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec, bool escape) {
   const auto t0 = Clock::now();
   // The local stage has just looked around the robot and found nothing worth driving to.
   graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
   frontiers.clean(sensor.head<2>());
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
-  auto relocation = from >= 0 ? graph.relocation(from, config.loop.clean_radius_m) : std::nullopt;
-  if (relocation) {
-    rec.outcome = Outcome::kGlobalPlan;
-  } else if (from >= 0) {
-    relocation = frontierRelocation(from);
-    if (relocation) rec.outcome = Outcome::kFrontierPlan;
+  std::optional<std::pair<Candidate, std::vector<int>>> relocation;
+  if (from >= 0 && escape) {
+    // The watchdog fired: the local stage kept choosing viewpoints here whose gain the LiDAR
+    // never realised (unknown pockets it cannot see into). Leave the window: the most recent
+    // candidate beyond it (the ones within are dropped; a new local graph scores them again),
+    // else the newest frontier beyond it.
+    const double escape_m = config.gain.window_half_extent_m.head<2>().minCoeff();
+    relocation = graph.relocation(from, escape_m);
+    if (relocation) {
+      rec.outcome = Outcome::kGlobalPlan;
+    } else {
+      relocation = frontierRelocation(from, escape_m);
+      if (relocation) rec.outcome = Outcome::kFrontierPlan;
+    }
+  }
+  if (!relocation && from >= 0) {
+    relocation = graph.relocation(from, config.loop.clean_radius_m);
+    if (relocation) {
+      rec.outcome = Outcome::kGlobalPlan;
+    } else {
+      relocation = frontierRelocation(from, 0.0);
+      if (relocation) rec.outcome = Outcome::kFrontierPlan;
+    }
   }
   rec.frontiers = frontiers.size();
   rec.wall.global_ms = msSince(t0);
@@ -207,12 +229,14 @@ ExploreResult Explorer::run(const Hooks& hooks) {
   int iterations = 0;
   std::optional<Termination> end;
   double watchdog_from = 0.0;  // the watchdog measures progress since this time
+  bool escape = false;         // the next global iteration was started by the watchdog
   while (!(end = s.shouldStop(iterations))) {
     const double timeout = s.config.loop.progress_timeout_s;
     if (stage == Stage::kLocal && timeout > 0.0 &&
         s.t - std::max(s.last_gain_t, watchdog_from) >= timeout) {
       stage = Stage::kGlobal;
       watchdog_from = s.t;
+      escape = true;
       ++s.result.watchdog_relocations;
     }
     IterationRecord rec;
@@ -233,7 +257,8 @@ ExploreResult Explorer::run(const Hooks& hooks) {
       s.result.iterations.push_back(rec);
     } else {
       s.result.iterations.push_back(rec);
-      end = s.globalIteration(s.result.iterations.back());
+      end = s.globalIteration(s.result.iterations.back(), escape);
+      escape = false;
       watchdog_from = s.t;
       stage = Stage::kLocal;
       s.no_gain_windows = 0;
