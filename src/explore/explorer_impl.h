@@ -81,6 +81,8 @@ struct Explorer::Impl {
   /// Ground-truth obstacle voxels the robot has touched: written into its map again after every
   /// scan, since the misses of later scans would otherwise clear a thin rail's voxel again.
   std::vector<Vec3> contacts;
+  /// Where steps were refused (x, y), to recognise a step refused again at the same place.
+  std::vector<Vec2> refusals;
   ExploreResult result;
 };
 
