@@ -13,6 +13,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
+#include "gg/bench/benchmark_log.h"
 #include "gg/common/error.h"
 #include "gg/planners/classifying_motion_validator.h"
 #include "gg/planners/exploration_goal.h"
@@ -26,13 +27,6 @@ namespace og = ompl::geometric;
 namespace ot = ompl::tools;
 
 namespace {
-
-std::string real(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 // One ExplorationRRG configuration: the planner and the ranker whose timings it reports.
 struct ExplorationConfig {
@@ -120,25 +114,23 @@ ProblemBenchmarkResult benchmarkProblem(const ProblemBenchmarkInput& in) {
   bm.addExperimentParameter("world", "TEXT", pr.world);
   bm.addExperimentParameter("method", "TEXT", pr.method);
   bm.addExperimentParameter("iteration", "INTEGER", std::to_string(pr.iteration));
-  bm.addExperimentParameter("sim_time", "REAL", real(pr.sim_time_s));
-  bm.addExperimentParameter("window_half_x", "REAL", real(pr.window_half.x()));
-  bm.addExperimentParameter("window_half_y", "REAL", real(pr.window_half.y()));
-  bm.addExperimentParameter("map_resolution", "REAL", real(pr.resolution));
-  bm.addExperimentParameter("robot_radius", "REAL", real(in.robot_radius));
+  bm.addExperimentParameter("sim_time", "REAL", bench::formatReal(pr.sim_time_s));
+  bm.addExperimentParameter("window_half_x", "REAL", bench::formatReal(pr.window_half.x()));
+  bm.addExperimentParameter("window_half_y", "REAL", bench::formatReal(pr.window_half.y()));
+  bm.addExperimentParameter("map_resolution", "REAL", bench::formatReal(pr.resolution));
+  bm.addExperimentParameter("robot_radius", "REAL", bench::formatReal(in.robot_radius));
   bm.addExperimentParameter("seed_nodes", "INTEGER", std::to_string(pr.seeds.size()));
   bm.addExperimentParameter("carried_vch", "INTEGER", std::to_string(pr.carried_vch.size()));
   bm.addExperimentParameter("has_viewpoint", "BOOLEAN", pr.viewpoint ? "1" : "0");
   for (const ob::PlannerPtr& p : planners) bm.addPlanner(p);
 
-  std::vector<VchPoint> vch;
-  for (const bench::CarriedPoint& c : pr.carried_vch) vch.push_back({c.position, c.label});
   bm.setPreRunEvent([&](const ob::PlannerPtr& p) {
     auto it = exploration.find(p.get());
     if (it == exploration.end()) return;
     ExplorationConfig& c = it->second;
     // Benchmark cleared the planner: pose the saved iteration again.
     c.planner->setSeedNodes(pr.seeds);
-    c.planner->setCarriedVch(vch);
+    c.planner->setCarriedVch(pr.carried_vch);
     c.planner->setSeed(in.bench.seed + static_cast<unsigned>(c.runs++));
     gain::ExplorationRanker& r = c.ranker->ranker();
     if (pr.exploration_direction) {
@@ -153,14 +145,14 @@ ProblemBenchmarkResult benchmarkProblem(const ProblemBenchmarkInput& in) {
     if (it == exploration.end()) return;
     const GainRanker& g = *it->second.ranker;
     const gain::RankingTimings& t = g.totals();
-    run["hull time REAL"] = real(1e-3 * t.hull_ms);
-    run["gain time REAL"] = real(1e-3 * (t.gain_ms + t.score_ms));
-    run["ranking time REAL"] = real(1e-3 * t.total_ms);
+    run["hull time REAL"] = bench::formatReal(1e-3 * t.hull_ms);
+    run["gain time REAL"] = bench::formatReal(1e-3 * (t.gain_ms + t.score_ms));
+    run["ranking time REAL"] = bench::formatReal(1e-3 * t.total_ms);
     // The tree's share of the run: growth, motion checks, seeds (the run's time minus rankings).
     const auto time = run.find("time REAL");
     if (time != run.end()) {
       run["tree time REAL"] =
-          real(std::max(0.0, std::atof(time->second.c_str()) - 1e-3 * t.total_ms));
+          bench::formatReal(std::max(0.0, std::atof(time->second.c_str()) - 1e-3 * t.total_ms));
     }
     run["rankings INTEGER"] = std::to_string(g.rankings());
     const gain::RankingResult& r = g.lastResult();
@@ -168,12 +160,13 @@ ProblemBenchmarkResult benchmarkProblem(const ProblemBenchmarkInput& in) {
     const ExplorationTree& tree = it->second.planner->getExplorationTree();
     const bool best = r.best >= 0 && static_cast<std::size_t>(r.best) < tree.nodes.size() &&
                       r.volumetric_gain.size() == tree.nodes.size();
-    run["best gain REAL"] = best ? real(r.volumetric_gain[r.best]) : "0";
-    run["best score REAL"] = best ? real(r.best_score) : "0";
+    run["best gain REAL"] = best ? bench::formatReal(r.volumetric_gain[r.best]) : "0";
+    run["best score REAL"] = best ? bench::formatReal(r.best_score) : "0";
     // How far this run's choice lies from the exploration's (x/y, m); empty without either.
     run["viewpoint distance REAL"] =
-        best && pr.viewpoint ? real((tree.nodes[r.best].position - *pr.viewpoint).head<2>().norm())
-                             : "";
+        best && pr.viewpoint
+            ? bench::formatReal((tree.nodes[r.best].position - *pr.viewpoint).head<2>().norm())
+            : "";
   });
 
   ot::Benchmark::Request req(in.bench.time_limit_s, in.bench.memory_limit_mb,

@@ -19,9 +19,7 @@ std::vector<std::string> Campaign::worlds() const {
 
 void Campaign::validate() const {
   ConfigChecker c("campaign");
-  if (name.empty() || name.find_first_of(" \t\r\n/") != std::string::npos) {
-    c.require(false, "name: '" + name + "' must be one word without '/'");
-  }
+  c.word("name", name);
   if (configs.empty()) c.require(false, "worlds: lists no explore config");
   std::set<std::string> stems;
   for (const std::string& w : worlds()) {

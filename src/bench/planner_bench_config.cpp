@@ -15,9 +15,7 @@ const std::vector<std::string>& PlannerBenchConfig::knownPlanners() {
 
 void PlannerBenchConfig::validate() const {
   ConfigChecker c("planner benchmark");
-  if (name.empty() || name.find_first_of(" \t\r\n/") != std::string::npos) {
-    c.require(false, "name: '" + name + "' must be one word without '/'");
-  }
+  c.word("name", name);
   if (explore_configs.empty()) c.require(false, "explore_configs: lists no explore config");
   if (planners.empty()) c.require(false, "planners: lists no planner");
   std::set<std::string> seen;

@@ -47,9 +47,7 @@ std::string PlannerProblem::name() const {
 
 void PlannerProblem::validate() const {
   ConfigChecker c("planner problem");
-  if (world.empty() || world.find_first_of(" \t\r\n/") != std::string::npos) {
-    c.require(false, "world: '" + world + "' must be one word without '/'");
-  }
+  c.word("world", world);
   c.require(method == "graph" || method == "unknown",
             "method: '" + method + "' is not graph or unknown");
   c.require(iteration >= 0, "iteration: must be >= 0");
@@ -69,7 +67,7 @@ void PlannerProblem::validate() const {
       break;
     }
   }
-  for (const CarriedPoint& p : carried_vch) {
+  for (const VchPoint& p : carried_vch) {
     if (!finite(p.position)) {
       c.require(false, "carried_vch: holds a non-finite position");
       break;
@@ -114,7 +112,7 @@ std::string plannerProblemYaml(const PlannerProblem& p) {
   os << "seeds:" << (p.seeds.empty() ? " []" : "") << "\n";
   for (const Vec3& s : p.seeds) os << "  - " << vec3(s) << "\n";
   os << "carried_vch:" << (p.carried_vch.empty() ? " []" : "") << "\n";
-  for (const CarriedPoint& c : p.carried_vch) {
+  for (const VchPoint& c : p.carried_vch) {
     os << "  - {position: " << vec3(c.position) << ", label: " << toString(c.label) << "}\n";
   }
   return os.str();

@@ -117,7 +117,7 @@ bench::PlannerProblem loadPlannerProblem(const std::string& dir) {
   if (top.has("viewpoint")) p.viewpoint = top.vec3("viewpoint");
   p.seeds = top.vec3s("seeds");
   top.forEach("carried_vch", [&p](YamlMap& m) {
-    bench::CarriedPoint c;
+    VchPoint c;
     c.position = m.vec3("position");
     c.label = parseLabel(m, m.string("label", ""));
     p.carried_vch.push_back(c);

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -65,13 +64,6 @@ SnapshotPlan parseSnapshots(const std::string& text, const char* option) {
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) plan.list.insert(number(item));
   return plan;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // The plotting script: $GG_PLOT_SCRIPT, the source tree's, or the installed one.
@@ -189,7 +181,7 @@ Command addExploreCommand(CLI::App& app) {
       writeSnapshot((out / "snapshots" / name).string(), v, truth, explorer.floor(), c.robot,
                     method);
     };
-    const std::string config_text = readFile(o->config);
+    const std::string config_text = readFileBytes(o->config);
     hooks.wants_problem = [problems](int i) { return problems.wants(i); };
     hooks.problem = [&](const explore::ProblemView& v) {
       bench::PlannerProblem p;
@@ -208,9 +200,7 @@ Command addExploreCommand(CLI::App& app) {
       p.frame_origin = v.map.frameOrigin();
       p.resolution = v.map.resolution();
       p.seeds = v.inputs.seeds;
-      for (const planners::VchPoint& q : v.inputs.carried_vch) {
-        p.carried_vch.push_back({q.position, q.label});
-      }
+      p.carried_vch = v.inputs.carried_vch;
       p.exploration_direction = v.inputs.exploration_direction;
       p.viewpoint = v.viewpoint;
       p.settings = settings;

@@ -61,6 +61,13 @@ std::string phaseStats(const explore::ExploreResult& r, double explore::PhaseTim
 
 }  // namespace
 
+std::string readFileBytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
   for (const unsigned char c : bytes) {
     h ^= c;

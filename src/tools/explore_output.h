@@ -22,6 +22,9 @@ struct RunInfo {
 /// FNV-1a over bytes: the config hash (stable across machines and runs).
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 14695981039346656037ull);
 
+/// The bytes of a file (empty when it cannot be read): what the config hash is taken over.
+std::string readFileBytes(const std::string& path);
+
 /// Writes `content` to `path` through a temporary name and a rename, so an interrupted or
 /// failed write never leaves a file that looks complete. @throws InputError naming the path.
 void writeFileAtomic(const std::string& path, const std::string& content);

@@ -2,9 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "commands.h"
 #include "coverage_logs.h"
@@ -22,13 +20,6 @@ namespace gg::tools {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fileBytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 std::string hex(std::uint64_t h) {
   char buf[24];
@@ -48,7 +39,7 @@ int runPlannerBench(const PlannerBenchOptions& o) {
   }
   // The settings of every problem: the explore config it was saved with, found by file hash.
   std::map<std::uint64_t, std::string> configs;
-  for (const std::string& e : c.explore_configs) configs.emplace(fnv1a(fileBytes(e)), e);
+  for (const std::string& e : c.explore_configs) configs.emplace(fnv1a(readFileBytes(e)), e);
   const std::vector<std::string> dirs = config::findPlannerProblems(c.problems);
   // Every problem is read before any runs, so that a broken one fails fast.
   std::vector<bench::PlannerProblem> problems;
@@ -89,8 +80,8 @@ int runPlannerBench(const PlannerBenchOptions& o) {
     // The run's --set overrides (a campaign's sweep) apply on top of the file.
     const explore::ExploreConfig ec =
         config::loadExploreFile(configs.at(p.config_hash), p.settings).config;
-    map::OccupancyMap map = map::OccupancyMap::fromFile(
-        (fs::path(dirs[i]) / p.map_file).string(), ec.map, p.frame_origin);
+    map::OccupancyMap map = map::OccupancyMap::fromFile((fs::path(dirs[i]) / p.map_file).string(),
+                                                        ec.map, p.frame_origin);
     // FCL prunes its descent on inner nodes: make them those of the leaves that were read.
     map.updateInner();
     if (map.resolution() != p.resolution) {

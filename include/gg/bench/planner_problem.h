@@ -12,12 +12,6 @@
 
 namespace gg::bench {
 
-/// A point of the V_ch carried into a planning problem (world frame, sensor position).
-struct CarriedPoint {
-  Vec3 position = Vec3::Zero();
-  PointLabel label = PointLabel::kSuccessful;
-};
-
 /// One local planning problem of an exploration, as `graphgain explore --save-snapshots`
 /// writes it (a folder with `problem.yaml` and the robot's map as `map.bt`) and
 /// `graphgain bench planner` reads it: the map the planner saw, the robot's pose, the previous
@@ -41,7 +35,7 @@ struct PlannerProblem {
   Vec3 frame_origin = Vec3::Zero();           ///< The map frame's origin (map.bt is in that frame).
   double resolution = 0.0;                    ///< The map's resolution.
   std::vector<Vec3> seeds;                    ///< The previous graph's nodes.
-  std::vector<CarriedPoint> carried_vch;      ///< The previous V_ch, before pruning.
+  std::vector<VchPoint> carried_vch;          ///< The previous V_ch, before pruning.
   std::optional<Vec2> exploration_direction;  ///< DSVP's direction term of the ranking.
   std::optional<Vec3> viewpoint;    ///< The deciding gain's choice; none when it found none.
   std::string map_file = "map.bt";  ///< Relative to the problem's folder.

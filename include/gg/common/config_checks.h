@@ -36,6 +36,12 @@ class ConfigChecker {
       add(key, value, os.str());
     }
   }
+  /// Requires one non-empty word without '/' (a name that becomes a file or folder name and an
+  /// experiment name Planner Arena keeps whole).
+  void word(const char* key, const std::string& value) {
+    require(!value.empty() && value.find_first_of(" \t\r\n/") == std::string::npos,
+            std::string(key) + ": '" + value + "' must be one word without '/'");
+  }
   /// Records a free-form problem when the condition does not hold.
   void require(bool condition, const std::string& message) {
     if (!condition) problems_.push_back(context_ + ": " + message);

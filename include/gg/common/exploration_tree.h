@@ -43,6 +43,14 @@ struct ExpansionFailure {
   double fraction = 0.0;  ///< Fraction along the attempted edge at which it failed, in [0, 1].
 };
 
+/// One point of the hull input V_ch (world frame, sensor position): a graph node (successful)
+/// or an expansion-failure record with its label. The planner carries these from one iteration
+/// to the next, and a saved planning problem (gg::bench::PlannerProblem) stores them.
+struct VchPoint {
+  Vec3 position = Vec3::Zero();
+  PointLabel label = PointLabel::kSuccessful;
+};
+
 /// A node of the planner's tree/graph (sensor position, world frame).
 struct TreeNode {
   Vec3 position = Vec3::Zero();

@@ -8,12 +8,8 @@
 
 namespace gg::planners {
 
-/// One point of the hull input V_ch (world frame, sensor position): a graph node (successful)
-/// or an expansion-failure record with its label.
-struct VchPoint {
-  Vec3 position = Vec3::Zero();
-  PointLabel label = PointLabel::kSuccessful;
-};
+/// One point of the hull input V_ch (gg::VchPoint, common to the planner and the saved problems).
+using gg::VchPoint;
 
 /// The sliding window a carried V_ch is pruned against: the axis-aligned box
 /// |x - centre.x| <= half_x, |y - centre.y| <= half_y, and the pruned range, that box grown by
