@@ -20,6 +20,30 @@ std::uint64_t voxelOf(const map::OccupancyMap& map, const Vec3& p, Vec3* centre)
   return (std::uint64_t{k[0]} << 32) | (std::uint64_t{k[1]} << 16) | std::uint64_t{k[2]};
 }
 
+// The change-record tile (OccupancyMap::packTile) of a key packed by voxelOf().
+std::uint32_t tileOfVoxel(std::uint64_t voxel) {
+  const auto kx = static_cast<unsigned>(voxel >> 32) & 0xffffu;
+  const auto ky = static_cast<unsigned>(voxel >> 16) & 0xffffu;
+  return map::OccupancyMap::packTile(kx >> map::OccupancyMap::kTileShift,
+                                     ky >> map::OccupancyMap::kTileShift);
+}
+
+// Groups (tile, probe) pairs by tile: `order` receives the probes tile by tile, and the tiles'
+// [begin, end) ranges into it are written through `range`.
+template <typename Range>
+void groupByTile(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+                 const std::vector<std::uint32_t>& tiles, std::vector<std::uint32_t>& order,
+                 Range range) {
+  std::sort(pairs.begin(), pairs.end());
+  order.clear();
+  std::size_t p = 0;
+  for (std::size_t t = 0; t < tiles.size(); ++t) {
+    const auto begin = static_cast<std::uint32_t>(order.size());
+    for (; p < pairs.size() && pairs[p].first == tiles[t]; ++p) order.push_back(pairs[p].second);
+    range(t, begin, static_cast<std::uint32_t>(order.size()));
+  }
+}
+
 }  // namespace
 
 CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
@@ -54,6 +78,57 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
   driven_.assign(floor_probe_.size(), 0);
   sensor_known_.assign(sensor_probes_.size(), 0);
   floor_known_.assign(floor_probes_.size(), 0);
+
+  // The tiles: those of the probes and those that overlap the world bounds (known volume).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> sensor_pairs, floor_pairs;
+  std::vector<std::uint32_t> keys;
+  Vec3 centre;
+  for (std::size_t k = 0; k < sensor_probes_.size(); ++k) {
+    const std::uint32_t t = tileOfVoxel(voxelOf(map, sensor_probes_[k].point, &centre));
+    sensor_pairs.emplace_back(t, static_cast<std::uint32_t>(k));
+    keys.push_back(t);
+  }
+  for (std::size_t k = 0; k < floor_probes_.size(); ++k) {
+    const std::uint32_t t = tileOfVoxel(voxelOf(map, floor_probes_[k], &centre));
+    floor_pairs.emplace_back(t, static_cast<std::uint32_t>(k));
+    keys.push_back(t);
+  }
+  const std::uint32_t lo = tileOfVoxel(voxelOf(map, bounds_.min, &centre));
+  const std::uint32_t hi = tileOfVoxel(voxelOf(map, bounds_.max, &centre));
+  for (std::uint32_t tx = lo >> 16; tx <= (hi >> 16); ++tx) {
+    for (std::uint32_t ty = lo & 0xffffu; ty <= (hi & 0xffffu); ++ty) {
+      keys.push_back(map::OccupancyMap::packTile(tx, ty));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  tiles_.resize(keys.size());
+  // Tile edges from one expression, so that neighbouring tiles share their edge exactly.
+  const double tile_m = res * static_cast<double>(1u << map::OccupancyMap::kTileShift);
+  const auto edge = [&](std::uint32_t t) {
+    return (static_cast<double>(t) * tile_m) - 32768.0 * res;
+  };
+  for (std::size_t t = 0; t < keys.size(); ++t) {
+    Tile& tile = tiles_[t];
+    tile.key = keys[t];
+    const std::uint32_t tx = keys[t] >> 16, ty = keys[t] & 0xffffu;
+    const Vec3 a = map.toWorld(Vec3(edge(tx), edge(ty), 0.0));
+    const Vec3 b = map.toWorld(Vec3(edge(tx + 1), edge(ty + 1), 0.0));
+    tile.box.min =
+        Vec3(std::max(a.x(), bounds_.min.x()), std::max(a.y(), bounds_.min.y()), bounds_.min.z());
+    tile.box.max =
+        Vec3(std::min(b.x(), bounds_.max.x()), std::min(b.y(), bounds_.max.y()), bounds_.max.z());
+    tile.in_bounds = tile.box.min.x() < tile.box.max.x() && tile.box.min.y() < tile.box.max.y();
+  }
+  groupByTile(sensor_pairs, keys, tile_sensor_, [this](std::size_t t, auto b, auto e) {
+    tiles_[t].sensor_begin = b;
+    tiles_[t].sensor_end = e;
+  });
+  groupByTile(floor_pairs, keys, tile_floor_, [this](std::size_t t, auto b, auto e) {
+    tiles_[t].floor_begin = b;
+    tiles_[t].floor_end = e;
+  });
+  tile_known_m3_.assign(tiles_.size(), 0.0);
 }
 
 void CoverageMeter::markDrivenOver(const Vec3& p) {
@@ -73,6 +148,23 @@ void CoverageMeter::markDrivenOver(const Vec3& p) {
   }
 }
 
+void CoverageMeter::measureTile(const map::OccupancyMap& map, std::size_t t) const {
+  const Tile& tile = tiles_[t];
+  for (std::uint32_t i = tile.sensor_begin; i < tile.sensor_end; ++i) {
+    const std::uint32_t k = tile_sensor_[i];
+    if (sensor_known_[k] == 0 && map.cellState(sensor_probes_[k].point) != CellState::kUnknown) {
+      sensor_known_[k] = 1;
+      observed_columns_ += sensor_probes_[k].columns;
+    }
+  }
+  for (std::uint32_t i = tile.floor_begin; i < tile.floor_end; ++i) {
+    const std::uint32_t k = tile_floor_[i];
+    if (floor_known_[k] == 0)
+      floor_known_[k] = map.cellState(floor_probes_[k]) != CellState::kUnknown;
+  }
+  tile_known_m3_[t] = tile.in_bounds ? map.knownVolume(tile.box).known() : 0.0;
+}
+
 Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
   Coverage out;
   out.reachable_m2 = column_area_m2_ * static_cast<double>(floor_probe_.size());
@@ -82,24 +174,23 @@ Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
     observed_columns_ = 0;
     measured_ = &map;
     forget_revision_ = map.forgetRevision();
-  }
-  for (std::size_t k = 0; k < sensor_probes_.size(); ++k) {
-    if (sensor_known_[k] == 0 && map.cellState(sensor_probes_[k].point) != CellState::kUnknown) {
-      sensor_known_[k] = 1;
-      observed_columns_ += sensor_probes_[k].columns;
+    for (std::size_t t = 0; t < tiles_.size(); ++t) measureTile(map, t);
+  } else {
+    map.changedTiles(revision_, changed_);
+    for (const std::uint32_t key : changed_) {
+      const auto it = std::lower_bound(tiles_.begin(), tiles_.end(), key,
+                                       [](const Tile& t, std::uint32_t k) { return t.key < k; });
+      if (it != tiles_.end() && it->key == key) measureTile(map, it - tiles_.begin());
     }
   }
+  revision_ = map.revision();
   out.observed_m2 = column_area_m2_ * static_cast<double>(observed_columns_);
-  for (std::size_t k = 0; k < floor_probes_.size(); ++k) {
-    if (floor_known_[k] == 0)
-      floor_known_[k] = map.cellState(floor_probes_[k]) != CellState::kUnknown;
-  }
   std::size_t floor_columns = 0;
   for (std::size_t c = 0; c < floor_probe_.size(); ++c) {
     floor_columns += (floor_known_[floor_probe_[c]] | driven_[c]) != 0;
   }
   out.floor_m2 = column_area_m2_ * static_cast<double>(floor_columns);
-  out.explored_volume_m3 = map.knownVolume(bounds_).known();
+  for (const double v : tile_known_m3_) out.explored_volume_m3 += v;
   return out;
 }
 

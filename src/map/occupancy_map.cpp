@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "change_tiles.h"
 #include "scan_integrator.h"
 #include <octomap/AbstractOcTree.h>
 
@@ -26,6 +27,13 @@ void applyConfig(octomap::OcTree& tree, const MapConfig& c) {
 
 // OctoMap's keys are 16 bit: coordToKeyChecked accepts [-32768, 32768) cells around the origin.
 constexpr double kKeyHalfRange = 32768.0;
+
+// The key of a map-frame coordinate, clamped to the key range (OctoMap's unchecked conversion
+// wraps around); for change records, which may be supersets.
+unsigned clampedKey(double local, double resolution) {
+  const double k = std::floor(local / resolution) + kKeyHalfRange;
+  return static_cast<unsigned>(std::clamp(k, 0.0, 2.0 * kKeyHalfRange - 1.0));
+}
 
 std::string formatVec(const Vec3& v) {
   std::ostringstream os;
@@ -58,6 +66,7 @@ OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : 
   applyConfig(*tree_, config_);
   integrator_ = std::make_shared<detail::ScanIntegrator>();
   inner_ = std::make_shared<detail::InnerUpdater>();
+  changes_ = std::make_shared<detail::ChangeTiles>();
 }
 
 void OccupancyMap::invalidateCache() {
@@ -148,6 +157,19 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
   const Vec3 lo = toLocal(origin);
   const octomap::point3d o(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
                            static_cast<float>(lo.z()));
+  // Every ray runs from the origin towards its point (shortened at max range), so the box of
+  // the origin and the points holds every voxel the scan writes; one key of margin each side
+  // covers the float rounding of OctoMap's ray walk.
+  Vec2 box_lo = lo.head<2>(), box_hi = lo.head<2>();
+  for (const Vec3& w : points) {
+    const Vec2 p = toLocal(w).head<2>();
+    box_lo = box_lo.cwiseMin(p);
+    box_hi = box_hi.cwiseMax(p);
+  }
+  const double res = config_.resolution;
+  changes_->mark(clampedKey(box_lo.x() - res, res), clampedKey(box_hi.x() + res, res),
+                 clampedKey(box_lo.y() - res, res), clampedKey(box_hi.y() + res, res),
+                 revision_ + 1);
   if (fast_insert_ && detail::ScanIntegrator::supports(*tree_)) {
     integrator_->insert(*tree_, points, origin_, o, config_.max_range, *inner_);
   } else {
@@ -191,6 +213,7 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
     }
     // deleteNode() refreshes the ancestors itself; noting the key as well costs one more refresh.
     inner_->note(key);
+    changes_->mark(key[0], key[0], key[1], key[1], revision_ + 1);
     // Each write changes only this key's voxel (see ScanIntegrator), so the rest stays exact.
     integrator_->noteSet(key, state);
   }
@@ -199,6 +222,10 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
   if (state == CellState::kUnknown) ++forget_revision_;
   if (update_inner) updateInner();
   ++revision_;
+}
+
+void OccupancyMap::changedTiles(std::uint64_t since, std::vector<std::uint32_t>& out) const {
+  changes_->since(since, out);
 }
 
 CellState OccupancyMap::cellState(const Vec3& w) const {

@@ -1,4 +1,6 @@
 // Coverage metrics on the hand-checked box room (94 x 94 reachable columns of 0.1 m).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "gg/config/world_loader.h"
@@ -81,6 +83,46 @@ TEST_F(CoverageMeterTest, RepeatedMeasuresAgreeWithAFreshMeter) {
   EXPECT_LT(c.floorFraction(), 0.9);
   EXPECT_EQ(c.observed_m2, f.observed_m2);
   EXPECT_EQ(c.floor_m2, f.floor_m2);
+}
+
+// measure() revisits only the map tiles written since the last measure: after scans (rays
+// from a sensor, whose bounding box is recorded) and cell writes in different parts of the room,
+// every figure equals a fresh meter's, and the explored volume the map's own knownVolume().
+TEST_F(CoverageMeterTest, IncrementalMeasuresMatchAFreshMeterAndTheMapVolume) {
+  const auto check = [this](const char* what) {
+    SCOPED_TRACE(what);
+    const Coverage c = meter_.measure(map_);
+    const Coverage f = CoverageMeter(truth_, floor_, robot_, map_).measure(map_);
+    EXPECT_EQ(c.observed_m2, f.observed_m2);
+    EXPECT_EQ(c.floor_m2, f.floor_m2);
+    EXPECT_NEAR(c.explored_volume_m3, map_.knownVolume(truth_.bounds()).known(), 1e-9);
+    EXPECT_NEAR(c.explored_volume_m3, f.explored_volume_m3, 1e-9);
+    return c;
+  };
+  EXPECT_EQ(check("empty").observed_m2, 0.0);
+  const double z = floor_.ground[floor_.index(50, 50)] + robot_.sensor_height;
+  // A fan of rays from (2, 2) towards the room's far corner, some beyond the insertion range.
+  std::vector<Vec3> points;
+  for (int i = 0; i <= 40; ++i) {
+    const double a = 0.5 * M_PI * i / 40.0;
+    points.emplace_back(2.0 + 20.0 * std::cos(a), 2.0 + 20.0 * std::sin(a), z - 0.3);
+  }
+  map_.insertScan(points, Vec3(2.0, 2.0, z));
+  const double after_scan = check("one scan").observed_m2;
+  EXPECT_GT(after_scan, 0.0);
+  // A second scan elsewhere, without the inner update (as the exploration loop inserts).
+  for (Vec3& p : points) p = Vec3(9.0 - (p.x() - 2.0), 9.0 - (p.y() - 2.0), z + 0.2);
+  map_.insertScan(points, Vec3(9.0, 9.0, z), /*update_inner=*/false);
+  EXPECT_GT(check("two scans").observed_m2, after_scan);
+  // Cells set in one corner only.
+  Aabb corner = truth_.bounds();
+  corner.max.x() = corner.min.x() + 1.5;
+  corner.max.y() = corner.min.y() + 1.5;
+  world::observeGroundTruth(truth_, corner, map_);
+  check("a corner observed");
+  EXPECT_EQ(check("nothing written since").observed_m2, meter_.measure(map_).observed_m2);
+  world::observeGroundTruth(truth_, truth_.bounds(), map_);
+  EXPECT_NEAR(check("everything observed").observedFraction(), 1.0, 1e-12);
 }
 
 TEST_F(CoverageMeterTest, DrivingOverTheFloorCoversItsFootprint) {

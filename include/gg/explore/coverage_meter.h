@@ -34,10 +34,17 @@ struct Coverage {
 /// that hold (x, y, groundLevel(ground) + sensor_height) and (x, y, groundLevel(ground) - res/2),
 /// with the map's quantised ground of ground_level.h. Columns that share a map voxel are grouped
 /// at construction, so measure() makes one octree query per distinct voxel and allocates
-/// nothing. Successive measures of the same map query only the voxels that were unknown the
-/// last time, since a known voxel stays known until the map's forgetRevision() changes (then
-/// every voxel is queried again). The map's frame and resolution are fixed by the map given to
-/// the constructor.
+/// nothing once warm.
+///
+/// Successive measures of the same map revisit only what changed: the probes and the known
+/// volume are kept per x/y tile of the map (OccupancyMap::kTileShift), and measure() re-queries
+/// the unknown probes and recomputes the volume of the tiles the map reports written since the
+/// last measure (OccupancyMap::changedTiles), since a voxel changes only where the map was
+/// written and a known voxel stays known until the map's forgetRevision() changes (then every
+/// tile is measured again). The explored volume is the sum of the tiles' volumes, each leaf
+/// clipped to its tile and the world bounds, so it equals knownVolume(bounds) up to the order
+/// of the floating-point additions. The map's frame and resolution are fixed by the map given
+/// to the constructor.
 class CoverageMeter {
  public:
   /// @param[in] map the robot's map (its frame and resolution); measure() takes the map again.
@@ -54,17 +61,34 @@ class CoverageMeter {
     Vec3 point;           // world coordinates of a map voxel centre
     std::size_t columns;  // reachable columns whose probe this is
   };
+  // An x/y tile of the map: its probes (ranges of tile_sensor_ and tile_floor_) and its part
+  // of the world bounds (empty when it lies outside them).
+  struct Tile {
+    std::uint32_t key = 0;  // OccupancyMap::packTile
+    Aabb box;
+    bool in_bounds = false;
+    std::uint32_t sensor_begin = 0, sensor_end = 0;
+    std::uint32_t floor_begin = 0, floor_end = 0;
+  };
+  void measureTile(const map::OccupancyMap& map, std::size_t tile) const;
+
   std::vector<Probe> sensor_probes_;
   std::vector<Vec3> floor_probes_;          // world coordinates of floor voxel centres
   std::vector<std::uint32_t> floor_probe_;  // per reachable column: its floor probe
   std::vector<std::uint8_t> driven_;        // per reachable column: driven over
   std::vector<std::int32_t> column_of_;     // per ground-truth column: reachable index or -1
+  std::vector<Tile> tiles_;                 // ascending key
+  std::vector<std::uint32_t> tile_sensor_;  // sensor probe indices, grouped by tile
+  std::vector<std::uint32_t> tile_floor_;   // floor probe indices, grouped by tile
   // Probes known at the last measure(); a known voxel stays known until the map's
   // forgetRevision() changes, so measure() queries only the others.
   mutable std::vector<std::uint8_t> sensor_known_;  // per sensor probe
   mutable std::vector<std::uint8_t> floor_known_;   // per floor probe
+  mutable std::vector<double> tile_known_m3_;       // per tile: known volume at the last measure
+  mutable std::vector<std::uint32_t> changed_;      // scratch: tiles written since then
   mutable std::size_t observed_columns_ = 0;        // columns of the known sensor probes
   mutable std::uint64_t forget_revision_ = 0;
+  mutable std::uint64_t revision_ = 0;                   // the map's revision at the last measure
   mutable const map::OccupancyMap* measured_ = nullptr;  // the map of the last measure()
   const world::DenseGrid* grid_ = nullptr;
   double column_area_m2_ = 0.0;

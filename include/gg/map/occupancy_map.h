@@ -15,6 +15,7 @@
 namespace gg::map {
 
 namespace detail {
+class ChangeTiles;
 class InnerUpdater;
 class ScanIntegrator;
 }  // namespace detail
@@ -134,6 +135,16 @@ class OccupancyMap {
   /// known voxels stays exact while this is unchanged.
   std::uint64_t forgetRevision() const { return forget_revision_; }
 
+  /// Key bits dropped to form the x/y tiles of changedTiles(): tile (tx, ty) holds every voxel
+  /// whose key k has k[0] >> kTileShift == tx and k[1] >> kTileShift == ty, at any height.
+  static constexpr unsigned kTileShift = 4;
+  /// Packs a tile of changedTiles().
+  static std::uint32_t packTile(unsigned tx, unsigned ty) { return (tx << 16) | ty; }
+  /// The tiles (packed, ascending) that hold a voxel written by insertScan() or setCells() after
+  /// revision() was `since`; a superset, since a scan marks the tiles of its rays' bounding box.
+  /// Writes from outside the class are not recorded: invalidateCache() changes forgetRevision().
+  void changedTiles(std::uint64_t since, std::vector<std::uint32_t>& out) const;
+
  private:
   MapConfig config_;
   Vec3 origin_ = Vec3::Zero();
@@ -143,6 +154,8 @@ class OccupancyMap {
   std::shared_ptr<detail::ScanIntegrator> integrator_;
   // The voxels written since the last inner refresh, shared by copies as the tree is.
   std::shared_ptr<detail::InnerUpdater> inner_;
+  // The revision at which each x/y tile was last written, shared by copies as the tree is.
+  std::shared_ptr<detail::ChangeTiles> changes_;
   bool fast_insert_ = true;
   std::uint64_t revision_ = 0;
   std::uint64_t forget_revision_ = 0;
