@@ -11,6 +11,8 @@ namespace {
 
 constexpr double kDegToRad = 0.017453292519943295;
 constexpr double kInsideNudge = 1e-4;
+constexpr int kBrick = 4;          // cells per brick edge
+constexpr std::size_t kLine = 64;  // bytes per brick: kBrick^3 cells
 
 }  // namespace
 
@@ -54,6 +56,30 @@ SimulatedLidar::SimulatedLidar(const world::DenseGrid& grid, const LidarConfig& 
       directions_.emplace_back(ce * std::cos(az), ce * std::sin(az), std::sin(el * kDegToRad));
     }
   }
+  const world::Index3& dims = grid_.dims();
+  long bricks[3], stride = static_cast<long>(kLine);
+  for (int a = 0; a < 3; ++a) bricks[a] = (dims[a] + kBrick - 1) / kBrick;
+  // Within a brick x varies fastest, then y, then z; bricks are laid out the same way.
+  const long inner[3] = {1, kBrick, kBrick * kBrick};
+  for (int a = 0; a < 3; ++a) {
+    brick_offset_[a].resize(static_cast<std::size_t>(dims[a]));
+    for (int i = 0; i < dims[a]; ++i) {
+      brick_offset_[a][i] = (i / kBrick) * stride + (i % kBrick) * inner[a];
+    }
+    stride *= bricks[a];
+  }
+  brick_storage_.assign(static_cast<std::size_t>(stride) + kLine,
+                        static_cast<std::uint8_t>(CellState::kOccupied));
+  const auto address = reinterpret_cast<std::uintptr_t>(brick_storage_.data());
+  brick_start_ = (kLine - address % kLine) % kLine;
+  std::uint8_t* out = brick_storage_.data() + brick_start_;
+  const std::uint8_t* cells = grid_.raw().data();
+  for (int z = 0; z < dims.z(); ++z) {
+    for (int y = 0; y < dims.y(); ++y) {
+      const long row = brick_offset_[1][y] + brick_offset_[2][z];
+      for (int x = 0; x < dims.x(); ++x) out[row + brick_offset_[0][x]] = *cells++;
+    }
+  }
 }
 
 double SimulatedLidar::castRay(const Vec3& o, const Vec3& d) const {
@@ -83,7 +109,6 @@ double SimulatedLidar::castRay(const Vec3& o, const Vec3& d, CellState* hit) con
   cell = cell.cwiseMax(world::Index3::Zero()).cwiseMin(dims - world::Index3::Ones());
   int step[3];
   double t_max[3], t_delta[3];
-  const long stride[3] = {1, dims.x(), static_cast<long>(dims.x()) * dims.y()};
   for (int a = 0; a < 3; ++a) {
     if (d[a] > 0) {
       step[a] = 1;
@@ -99,22 +124,44 @@ double SimulatedLidar::castRay(const Vec3& o, const Vec3& d, CellState* hit) con
       t_delta[a] = std::numeric_limits<double>::infinity();
     }
   }
-  const std::uint8_t* cells = grid_.raw().data();
-  long idx = cell.x() * stride[0] + cell.y() * stride[1] + cell.z() * stride[2];
+  // The walk keeps each axis in its own scalars (no arrays indexed by the stepped axis), so that
+  // they stay in registers: the loop is the sensor's whole cost.
+  const long* const ox = brick_offset_[0].data();
+  const long* const oy = brick_offset_[1].data();
+  const long* const oz = brick_offset_[2].data();
+  const std::uint8_t* const bricks = brick_storage_.data() + brick_start_;
+  const double max_range = config_.max_range;
+  int cx = cell.x(), cy = cell.y(), cz = cell.z();
+  long offx = ox[cx], offy = oy[cy], offz = oz[cz];
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
   double t_entry = t0;
   for (;;) {
-    if (t_entry > config_.max_range) return -1.0;
-    if (cells[idx] != static_cast<std::uint8_t>(CellState::kFree)) {
-      *hit = static_cast<CellState>(cells[idx]);
+    if (t_entry > max_range) return -1.0;
+    const std::uint8_t c = bricks[offx + offy + offz];
+    if (c != static_cast<std::uint8_t>(CellState::kFree)) {
+      *hit = static_cast<CellState>(c);
       return t_entry;
     }
-    const int a =
-        t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    cell[a] += step[a];
-    if (cell[a] < 0 || cell[a] >= dims[a]) return -1.0;
-    idx += step[a] * stride[a];
-    t_entry = t_max[a];
-    t_max[a] += t_delta[a];
+    // The axis whose boundary comes first; ties go to z, then y (as an argmin over x, y, z).
+    if (tx < ty && tx < tz) {
+      cx += step[0];
+      if (cx < 0 || cx >= dims.x()) return -1.0;
+      offx = ox[cx];
+      t_entry = tx;
+      tx += t_delta[0];
+    } else if (!(tx < ty) && ty < tz) {
+      cy += step[1];
+      if (cy < 0 || cy >= dims.y()) return -1.0;
+      offy = oy[cy];
+      t_entry = ty;
+      ty += t_delta[1];
+    } else {
+      cz += step[2];
+      if (cz < 0 || cz >= dims.z()) return -1.0;
+      offz = oz[cz];
+      t_entry = tz;
+      tz += t_delta[2];
+    }
   }
 }
 

@@ -1,3 +1,5 @@
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -68,6 +70,74 @@ TEST(LidarTest, DdaAgreesWithOctomapCastRay) {
   }
   // Rays through a cell corner may pick either neighbour; anything else is a bug.
   EXPECT_GE(agree, total - 4) << agree << " of " << total;
+}
+
+// The ray walk (bricked cells, see SimulatedLidar) against an exact oracle: the smallest entry
+// distance, over every non-free cell, of the ray into the cell's box. A grid whose sizes are not
+// multiples of the brick edge, at an odd offset, with occupied and unknown cells.
+TEST(LidarTest, RayWalkAgreesWithAnExactOracle) {
+  world::DenseGrid grid(0.1, Vec3(-1.23, 0.4, 0.17), Vec3(1.17, 2.1, 1.27), CellState::kFree);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const world::Index3 dims = grid.dims();
+  ASSERT_NE(dims.x() % 4, 0);
+  for (int z = 0; z < dims.z(); ++z) {
+    for (int y = 0; y < dims.y(); ++y) {
+      for (int x = 0; x < dims.x(); ++x) {
+        const double r = u(rng);
+        if (r < 0.03) grid.set(world::Index3(x, y, z), CellState::kOccupied);
+        if (r > 0.99) grid.set(world::Index3(x, y, z), CellState::kUnknown);
+      }
+    }
+  }
+  LidarConfig config;
+  config.max_range = 1.5;
+  const SimulatedLidar lidar(grid, config);
+  const Aabb box = grid.bounds();
+  int hits = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 o = box.min + (box.max - box.min).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 d = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+    double best = std::numeric_limits<double>::infinity(), second = best;
+    CellState best_state = CellState::kFree;
+    for (int z = 0; z < dims.z(); ++z) {
+      for (int y = 0; y < dims.y(); ++y) {
+        for (int x = 0; x < dims.x(); ++x) {
+          const world::Index3 l(x, y, z);
+          if (grid.at(l) == CellState::kFree) continue;
+          const Vec3 lo = grid.cellMin(l), hi = lo + Vec3::Constant(grid.resolution());
+          double t_in = 0.0, t_out = std::numeric_limits<double>::infinity();
+          for (int a = 0; a < 3; ++a) {
+            double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+            if (ta > tb) std::swap(ta, tb);
+            t_in = std::max(t_in, ta);
+            t_out = std::min(t_out, tb);
+          }
+          if (t_in >= t_out || t_in > config.max_range) continue;
+          if (t_in < best) {
+            second = best;
+            best = t_in;
+            best_state = grid.at(l);
+          } else {
+            second = std::min(second, t_in);
+          }
+        }
+      }
+    }
+    CellState state = CellState::kFree;
+    const double t = lidar.castRay(o, d, &state);
+    if (std::isinf(best)) {
+      EXPECT_LT(t, 0.0) << "ray " << i;
+      continue;
+    }
+    ++hits;
+    ASSERT_GE(t, 0.0) << "ray " << i << " missed a cell at " << best;
+    EXPECT_NEAR(t, best, 1e-9) << "ray " << i;
+    if (second > best + 1e-9) {
+      EXPECT_EQ(state, best_state) << "ray " << i;
+    }
+  }
+  EXPECT_GT(hits, 900);
 }
 
 TEST(LidarTest, ScanIsDeterministicAndMissesLieBeyondMaxRange) {

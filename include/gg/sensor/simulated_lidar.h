@@ -2,6 +2,7 @@
 #define GG_SENSOR_SIMULATED_LIDAR_H_
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "gg/common/types.h"
@@ -29,6 +30,11 @@ struct Scan {
 /// where the ray enters that cell, nudged 1e-4 m inside so that it falls into the same cell of a
 /// coarser, aligned map. Deterministic and noiseless. Thread safety: scan() is const and may run
 /// concurrently on distinct outputs.
+///
+/// The sensor copies the grid's cells at construction into 4 x 4 x 4 bricks of one cache line
+/// each: a ray's consecutive cells then mostly share a line, where the grid's row-major layout
+/// puts every step along y or z into another one (the ray walk was memory bound). The grid must
+/// not change while the sensor is used.
 class SimulatedLidar {
  public:
   using Config = LidarConfig;
@@ -56,6 +62,12 @@ class SimulatedLidar {
  private:
   const world::DenseGrid& grid_;
   LidarConfig config_;
+  // The grid's cells in bricks (see the class comment): cell (x, y, z) is at
+  // brick_storage_[brick_start_ + brick_offset_[0][x] + brick_offset_[1][y] + brick_offset_[2][z]],
+  // where brick_start_ aligns the bricks to a cache line.
+  std::vector<std::uint8_t> brick_storage_;
+  std::size_t brick_start_ = 0;
+  std::vector<long> brick_offset_[3];
   std::vector<Vec3> directions_;  // sensor-frame unit vectors, beam-major
   double miss_distance_;
 };
