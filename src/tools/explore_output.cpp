@@ -47,16 +47,18 @@ std::string optionalNum(const std::optional<double>& v) { return v ? num(*v) : "
 std::string phaseStats(const explore::ExploreResult& r, double explore::PhaseTimes::*field) {
   std::vector<double> v;
   for (const explore::IterationRecord& it : r.iterations) v.push_back(it.wall.*field);
-  double mean = 0.0, p95 = 0.0, max = 0.0;
+  double mean = 0.0, median = 0.0, p95 = 0.0, max = 0.0;
   if (!v.empty()) {
     for (double x : v) mean += x;
     mean /= v.size();
     std::sort(v.begin(), v.end());
+    const std::size_t mid = v.size() / 2;
+    median = v.size() % 2 == 1 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
     p95 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * v.size())) - 1)];
     max = v.back();
   }
-  return "{\"mean\": " + fixed(mean, 3) + ", \"p95\": " + fixed(p95, 3) +
-         ", \"max\": " + fixed(max, 3) + "}";
+  return "{\"mean\": " + fixed(mean, 3) + ", \"median\": " + fixed(median, 3) +
+         ", \"p95\": " + fixed(p95, 3) + ", \"max\": " + fixed(max, 3) + "}";
 }
 
 }  // namespace
