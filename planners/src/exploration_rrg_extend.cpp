@@ -55,9 +55,19 @@ void ExplorationRRG::sampleInWindow(ob::State* out) {
 
 ExplorationRRG::Node* ExplorationRRG::nearest(const Node& query) const {
   if (!pinned_) return nn_->nearest(const_cast<Node*>(&query));
-  // The planar graph's exact nearest in x/y by a 2-d tree (ties to the oldest node), cheaper
-  // than GNAT's indirect distance calls and than a scan over the nodes.
-  return nodes_[planar_.nearest(query.position.head<2>())];
+  // The planar graph holds a few hundred nodes: a linear scan over packed x, y beats GNAT's
+  // indirect distance calls (same exact nearest; ties to the oldest node).
+  const Vec2 q = query.position.head<2>();
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < xy_.size(); ++i) {
+    const double d2 = (xy_[i] - q).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  return nodes_[best];
 }
 
 int ExplorationRRG::addNode(ob::State* state, int parent, const Vec3& position) {
@@ -67,7 +77,7 @@ int ExplorationRRG::addNode(ob::State* state, int parent, const Vec3& position) 
   n->parent = parent;
   n->position = position;
   nodes_.push_back(n);
-  planar_.add(position.head<2>());
+  xy_.push_back(position.head<2>());
   nn_->add(n);
   if (parent >= 0) {
     n->neighbours.push_back(parent);
