@@ -2,7 +2,7 @@
 gg_add_library(planners
   SOURCES src/state_adapter.cpp src/map_validity_checker.cpp src/classifying_motion_validator.cpp
           src/exploration_rrg.cpp src/exploration_rrg_extend.cpp src/exploration_rrg_solve.cpp
-          src/failure_cell_filter.cpp src/vch_pruning.cpp
+          src/failure_cell_filter.cpp src/vch_pruning.cpp src/node_grid.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
   PUBLIC_DEPS gg::map gg::ompl)
 

@@ -78,6 +78,7 @@ int ExplorationRRG::addNode(ob::State* state, int parent, const Vec3& position) 
   n->position = position;
   nodes_.push_back(n);
   xy_.push_back(position.head<2>());
+  if (pinned_) spacing_grid_.add(position.head<2>());
   nn_->add(n);
   if (parent >= 0) {
     n->neighbours.push_back(parent);
@@ -138,10 +139,15 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
   // goal it would forbid the node that reaches the goal region), tested before the far more
   // expensive motion check: a target that would not become a node records nothing.
   if (ranker_ && spacing_ > 0.0) {
-    Node probe;
-    probe.state = scratch;
-    probe.position = target;
-    if (nodeDistance(nearest(probe), &probe) < spacing_) return Extension::kSkipped;
+    if (pinned_) {
+      // The planar graph's distance is x/y: the grid's exact test, without a nearest-node scan.
+      if (spacing_grid_.anyWithin(target.head<2>(), spacing_)) return Extension::kSkipped;
+    } else {
+      Node probe;
+      probe.state = scratch;
+      probe.position = target;
+      if (nodeDistance(nearest(probe), &probe) < spacing_) return Extension::kSkipped;
+    }
   }
   // A saturated window sends most attempts from the same boundary nodes in the same directions
   // into the same walls: a full-length extension from a node in a heading sector (2 degrees,
