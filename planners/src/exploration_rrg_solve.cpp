@@ -113,7 +113,9 @@ void ExplorationRRG::startIteration(const ob::State* start) {
   HullDownsampling grid;
   if (ranker_) grid = ranker_->hullDownsampling().value_or(HullDownsampling());
   failure_cells_.reset(grid);
-  spacing_grid_.reset(root_position_.head<2>(), Vec2(window_half_x_, window_half_y_), spacing_);
+  if (pinned_) {
+    spacing_grid_.reset(root_position_.head<2>(), Vec2(window_half_x_, window_half_y_), spacing_);
+  }
   addNode(root, -1, root_position_);
   // Carried points first: a fresh failure may then replace one, never the reverse.
   addCarriedVch();
