@@ -73,13 +73,16 @@ void BM_BuildHullAllPoints(benchmark::State& state) {
   state.counters["ring"] = static_cast<double>(vertices);
 }
 
-void BM_Delaunay(benchmark::State& state) {
+// The sweep (delaunay) and its reference, Boost.Polygon's Voronoi dual, on the same sites.
+template <gg::hull::Triangulation (*Triangulate)(const std::vector<gg::hull::SitePoint>&)>
+void BM_DelaunayBy(benchmark::State& state) {
   const auto& points = pointSet(static_cast<std::size_t>(state.range(0)));
   const auto sites = gg::hull::snapSites(points, HullConfig().label_precedence);
   for (auto _ : state) {
-    const gg::hull::Triangulation dt = gg::hull::delaunay(sites.points);
+    const gg::hull::Triangulation dt = Triangulate(sites.points);
     benchmark::DoNotOptimize(dt.triangles.data());
   }
+  state.counters["sites"] = static_cast<double>(sites.points.size());
 }
 
 void BM_ChiShape(benchmark::State& state) {
@@ -96,7 +99,18 @@ void BM_ChiShape(benchmark::State& state) {
 
 BENCHMARK(BM_BuildHull)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildHullAllPoints)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Delaunay)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_DelaunayBy, gg::hull::delaunay)
+    ->Name("BM_Delaunay")
+    ->Arg(500)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_DelaunayBy, gg::hull::delaunayVoronoi)
+    ->Name("BM_DelaunayVoronoi")
+    ->Arg(500)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChiShape)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

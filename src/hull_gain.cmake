@@ -1,9 +1,10 @@
 # The OMPL-free hull and gain modules. Included from src/CMakeLists.txt.
 
-# hull: V_ch preparation, Delaunay (Boost.Polygon's Voronoi dual, header-only), chi-shape and the
-# narrow-gap filter. Only hull/delaunay_2d.cpp includes Boost.Polygon.
+# hull: V_ch preparation, Delaunay (a sweep with exact predicates; Boost.Polygon's Voronoi dual,
+# header-only, as its reference), chi-shape and the narrow-gap filter. Only hull/delaunay_2d.cpp includes Boost.Polygon.
 gg_add_library(hull
-  SOURCES hull/hull_config.cpp hull/hull_input.cpp hull/delaunay_2d.cpp hull/chi_shape.cpp
+  SOURCES hull/hull_config.cpp hull/hull_input.cpp hull/delaunay_2d.cpp hull/delaunay_sweep.cpp
+          hull/chi_shape.cpp
           hull/narrow_gap_filter.cpp hull/hull_builder.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common Boost::headers)

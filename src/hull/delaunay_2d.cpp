@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "delaunay_links.h"
 #include <boost/polygon/voronoi.hpp>
 
 // This is the only translation unit that includes Boost.Polygon.
@@ -104,6 +105,10 @@ void splitVertexPolygon(const std::vector<SitePoint>& sites, std::vector<int>& r
   }
 }
 
+}  // namespace
+
+namespace detail {
+
 // Fills Triangle::nbr by pairing each directed edge (a, b) with its twin (b, a). Edges are
 // bucketed by their start site (counting sort), so a lookup scans one vertex's few edges: O(n).
 void linkNeighbours(std::size_t num_sites, std::vector<Triangle>& triangles) {
@@ -140,9 +145,9 @@ void linkNeighbours(std::size_t num_sites, std::vector<Triangle>& triangles) {
   }
 }
 
-}  // namespace
+}  // namespace detail
 
-Triangulation delaunay(const std::vector<SitePoint>& points) {
+Triangulation delaunayVoronoi(const std::vector<SitePoint>& points) {
   Triangulation dt;
   dt.sites = points;
   const auto strictly_sorted = [](const std::vector<SitePoint>& v) {
@@ -180,7 +185,7 @@ Triangulation delaunay(const std::vector<SitePoint>& points) {
     } while (e != first && ring.size() <= n);
     splitVertexPolygon(dt.sites, ring, dt.triangles);
   }
-  linkNeighbours(n, dt.triangles);
+  detail::linkNeighbours(n, dt.triangles);
   return dt;
 }
 

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -250,6 +251,43 @@ TEST(DelaunayTest, MatchesTheEmptyCircleOracleOnSmallRandomSets) {
       continue;
     }
     expectDelaunay(dt);
+  }
+}
+
+// The triangles as a set: each rotated to start at its smallest id, then sorted.
+std::vector<std::array<int, 3>> triangleSet(const Triangulation& dt) {
+  std::vector<std::array<int, 3>> out;
+  for (const Triangle& t : dt.triangles) {
+    std::array<int, 3> v = t.v;
+    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+    out.push_back(v);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The sweep against Boost.Polygon's Voronoi dual (the reference): the same sites and the same
+// triangle set, cocircular polygons split alike, on sets like the hull's (sites on the 0.5 m
+// down-sampling lattice, hundreds of them), on dense small-range sets full of collinear and
+// cocircular subsets, and on unconstrained random sets.
+TEST(DelaunayTest, SweepMatchesTheVoronoiDual) {
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int kind = trial % 4;
+    const int range = kind == 0 ? 8 : (kind == 1 ? 60 : (kind == 2 ? 30000 : 1000000));
+    std::uniform_int_distribution<int> u(-range, range);
+    std::uniform_int_distribution<int> count(3, kind == 1 ? 900 : 200);
+    const int step = kind == 1 ? 500 : 1;  // lattice of 0.5 m in millimetres
+    std::vector<SitePoint> p;
+    const int n = count(rng);
+    for (int i = 0; i < n; ++i) p.push_back({u(rng) * step, u(rng) * step});
+    SCOPED_TRACE(testing::Message() << "trial " << trial << ", " << n << " points");
+    const Triangulation fast = delaunay(p);
+    const Triangulation ref = delaunayVoronoi(p);
+    ASSERT_EQ(fast.sites, ref.sites);
+    ASSERT_EQ(triangleSet(fast), triangleSet(ref));
+    // The full triangulation check is cubic in the sites; the small sets get it.
+    if (fast.sites.size() <= 60) expectTriangulation(fast);
   }
 }
 

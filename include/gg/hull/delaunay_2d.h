@@ -27,7 +27,28 @@ struct Triangulation {
   std::vector<Triangle> triangles;
 };
 
-/// Delaunay triangulation as the dual of Boost.Polygon's Voronoi diagram of the sites.
+/// Delaunay triangulation of the sites: a sweep over the sorted sites with Lawson flips, exact
+/// integer predicates (orientation in 64 bits, in-circle in 128 bits) and the cocircular rule
+/// below, so the result is the triangle set of delaunayVoronoi() (the reference it is tested
+/// against). Faster on the hull's site counts (bench_hull, medians side by side: 0.13 vs
+/// 0.47 ms for 493 sites, 1.39 vs 2.49 ms for 1970, 7.1 vs 9.6 ms for 6858). Sites whose
+/// bounding box is wider than 2^29 mm (536 km), beyond the 128-bit in-circle test, are
+/// triangulated by delaunayVoronoi().
+///
+/// Cocircular sites (common: the hull's sites sit on a 0.5 m lattice) make the triangulation
+/// ambiguous; each maximal cocircular polygon is split by a fan from its smallest site id, which
+/// makes the triangle set a function of the point set alone (input order never matters). Any
+/// split of a cocircular polygon is Delaunay. The order of the triangles is unspecified.
+///
+/// Defined results for degenerate input: fewer than 3 distinct points or all points collinear
+/// give no triangles (the sites are still returned). Duplicates are removed.
+///
+/// Thread-safe (no shared state). O(n log n) expected.
+/// @param[in] points millimetre points, |coordinate| <= 1e9 (kMaxHullCoordinate in mm).
+Triangulation delaunay(const std::vector<SitePoint>& points);
+
+/// Delaunay triangulation as the dual of Boost.Polygon's Voronoi diagram of the sites: the
+/// reference of delaunay() and its fallback for very wide site sets.
 ///
 /// Boost.Polygon's predicates are exact on integer input and it merges the Voronoi vertices of
 /// cocircular sites, so a Voronoi vertex of degree k stands for k cocircular sites (a convex
@@ -46,7 +67,7 @@ struct Triangulation {
 ///
 /// Thread-safe (no shared state). O(n log n).
 /// @param[in] points millimetre points, |coordinate| <= 1e9 (kMaxHullCoordinate in mm).
-Triangulation delaunay(const std::vector<SitePoint>& points);
+Triangulation delaunayVoronoi(const std::vector<SitePoint>& points);
 
 }  // namespace gg::hull
 
