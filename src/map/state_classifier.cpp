@@ -127,9 +127,10 @@ thread_local detail::CellMemo* active_memo = nullptr;
 thread_local detail::CellMemo* scope_memo = nullptr;
 thread_local const OccupancyMap* scope_map = nullptr;
 
-// One solve's voxels: 2^16 slots (1 MiB), started over when three quarters full.
+// One solve's voxels: the dense box around the window, and 2^16 slots (1 MiB) for the rest,
+// started over when three quarters full.
 detail::CellMemo& solveMemo() {
-  thread_local detail::CellMemo memo(16, /*reset_when_full=*/true);
+  thread_local detail::CellMemo memo(16, /*reset_when_full=*/true, /*dense=*/true);
   return memo;
 }
 
