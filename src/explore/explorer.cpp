@@ -153,22 +153,11 @@ void Explorer::Impl::feelContact(const Vec2& at) {
       senseContact(truth.grid(), config.robot, pose.ground_z, map->resolution(), at);
   const std::vector<Vec3>& free = contact.free;
   std::vector<Vec3> occupied = contact.occupied;
-  // A step refused again where one was refused before (within one map voxel) is one that what
-  // the robot touched did not explain to its map (the ground truth refused the footprint, not a
-  // body contact the map now holds), and the planner would choose it forever. The way ahead
-  // becomes an obstacle at body height, one voxel clear of the robot's own body, so the planner
-  // routes around it.
-  const Vec2 from(pose.x, pose.y);
-  int repeats = 0;
-  for (const Vec2& p : refusals) repeats += (p - at).norm() < map->resolution() ? 1 : 0;
+  // A step refused again where one was refused before blocks the way ahead in the map.
+  const std::optional<Vec3> block = repeatedRefusalBlock(
+      refusals, Vec2(pose.x, pose.y), at, pose.ground_z, config.robot, map->resolution());
   refusals.push_back(at);
-  if (repeats > 0 && (at - from).norm() > 1e-9) {
-    const Vec2 dir = (at - from).normalized();
-    const double ahead = config.robot.footprintRadius() + 1.5 * map->resolution();
-    const Vec2 block = from + ahead * dir;
-    const double z = pose.ground_z + config.robot.ground_clearance + 0.5 * config.robot.body_height;
-    occupied.push_back(Vec3(block.x(), block.y(), z));
-  }
+  if (block) occupied.push_back(*block);
   map->setCells(free, CellState::kFree, /*update_inner=*/false);
   map->setCells(occupied, CellState::kOccupied, /*update_inner=*/false);
   // Each voxel once: the robot may press against the same rail many times. Cell centres of one

@@ -1,6 +1,7 @@
 // The exploration loop's parts on hand-checked cases: the robot's motion limits and its
 // ground-truth check, and the global graph's merge, A* and relocation candidates.
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -227,6 +228,26 @@ TEST(ContactSensing, ReportsWhatTheBodyAndWheelsWouldMeet) {
   // Open floor: nothing to report.
   const Contact open = senseContact(g, robot, 0.0, 0.3, Vec2(2.2, 0.0));
   EXPECT_TRUE(open.occupied.empty() && open.free.empty());
+}
+
+// The repeated-refusal rule on hand-checked positions: nothing for a first refusal, a block at
+// body height straight ahead for a second one within a map voxel, nothing for a second one
+// farther away or at the robot's own position.
+TEST(ContactSensing, RepeatedRefusalBlocksTheWayAhead) {
+  map::RobotConfig robot;  // footprint radius 0.3, clearance 0.2, body 0.4
+  const double res = 0.3;
+  const Vec2 from(10.0, -4.0), at(10.0, -3.7);  // a step north
+  std::vector<Vec2> earlier;
+  EXPECT_FALSE(repeatedRefusalBlock(earlier, from, at, 0.17, robot, res));
+  earlier.push_back(Vec2(10.2, -3.6));  // 0.22 m from `at`: within one voxel
+  const std::optional<Vec3> block = repeatedRefusalBlock(earlier, from, at, 0.17, robot, res);
+  ASSERT_TRUE(block);
+  // 0.3 + 1.5 * 0.3 = 0.75 m north of the robot, at 0.17 + 0.2 + 0.2 = 0.57 m.
+  EXPECT_NEAR(block->x(), 10.0, 1e-12);
+  EXPECT_NEAR(block->y(), -4.0 + robot.footprintRadius() + 0.45, 1e-12);
+  EXPECT_NEAR(block->z(), 0.17 + robot.ground_clearance + 0.5 * robot.body_height, 1e-12);
+  EXPECT_FALSE(repeatedRefusalBlock({Vec2(10.0, -3.3)}, from, at, 0.17, robot, res));  // 0.4 m
+  EXPECT_FALSE(repeatedRefusalBlock({from}, from, from, 0.17, robot, res));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #ifndef GG_EXPLORE_CONTACT_SENSING_H_
 #define GG_EXPLORE_CONTACT_SENSING_H_
 
+#include <optional>
 #include <vector>
 
 #include "gg/common/types.h"
@@ -24,6 +25,17 @@ struct Contact {
 /// wheels feel (max_step + one map voxel), so that the robot's coarser map learns the drop.
 Contact senseContact(const world::DenseGrid& truth, const map::RobotConfig& robot, double ground_z,
                      double map_resolution, const Vec2& at);
+
+/// The repeated-refusal rule. A step refused within one map voxel of an earlier refusal (in
+/// `earlier`) is one that what the robot touched did not explain to its map (the ground truth
+/// refused the footprint, not a body contact the map now holds), and the planner would choose
+/// it forever. The way ahead then becomes an obstacle: the returned point, at body height on
+/// the ray from `from` to `at`, one map voxel and a half beyond the footprint radius (one voxel
+/// clear of the robot's own body), is to be marked occupied. nullopt for a first refusal and
+/// for a refusal at the robot's own position (no direction).
+std::optional<Vec3> repeatedRefusalBlock(const std::vector<Vec2>& earlier, const Vec2& from,
+                                         const Vec2& at, double ground_z,
+                                         const map::RobotConfig& robot, double map_resolution);
 
 }  // namespace gg::explore
 
