@@ -1,6 +1,5 @@
 #include "gg/config/campaign_loader.h"
 
-#include <cmath>
 #include <filesystem>
 
 #include "yaml_reader.h"
@@ -23,10 +22,7 @@ bench::Campaign loadCampaign(const std::string& path) {
   c.methods = top.strings("methods", c.methods);
   if (top.has("seeds")) {
     c.seeds.clear();
-    for (double s : top.numbers("seeds", {})) {
-      if (s != std::floor(s) || s < 0.0 || s > 2147483647.0) {
-        top.fail("seeds", "expects whole numbers >= 0");
-      }
+    for (const long long s : top.wholes("seeds", {}, 0, 2147483647)) {
       c.seeds.push_back(static_cast<int>(s));
     }
   }

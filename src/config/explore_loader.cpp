@@ -1,6 +1,5 @@
 #include "gg/config/explore_loader.h"
 
-#include <cmath>
 #include <filesystem>
 
 #include "planner_sections.h"
@@ -12,9 +11,7 @@ namespace gg::config {
 namespace {
 
 int integer(YamlMap& m, const std::string& key, int fallback) {
-  const double v = m.number(key, fallback);
-  if (v != std::floor(v) || std::abs(v) > 1e9) m.fail(key, "must be an integer");
-  return static_cast<int>(v);
+  return static_cast<int>(m.whole(key, fallback, -1000000000, 1000000000));
 }
 
 void readRobot(YamlMap& m, map::RobotConfig& r) {

@@ -1,8 +1,8 @@
 #include "gg/config/planner_bench_loader.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "yaml_reader.h"
 
@@ -21,10 +21,7 @@ std::string resolve(const fs::path& dir, const std::string& p) {
 }
 
 unsigned wholeNumber(YamlMap& m, const std::string& key, unsigned fallback) {
-  if (!m.has(key)) return fallback;
-  const double v = m.number(key);
-  if (v != std::floor(v) || v < 0.0 || v > 4294967295.0) m.fail(key, "expects a whole number >= 0");
-  return static_cast<unsigned>(v);
+  return static_cast<unsigned>(m.whole(key, fallback, 0, 4294967295LL));
 }
 
 PointLabel parseLabel(YamlMap& m, const std::string& text) {
@@ -50,11 +47,11 @@ bench::PlannerBenchConfig loadPlannerBench(const std::string& path) {
   }
   for (const std::string& p : top.strings("problems", {})) c.problems.push_back(resolve(dir, p));
   c.planners = top.strings("planners", c.planners);
-  if (top.has("runs")) {
-    const double v = top.number("runs");
-    if (v != std::floor(v)) top.fail("runs", "expects a whole number");
-    c.runs = static_cast<int>(std::clamp(v, -1.0, 1e9));
-  }
+  // Out-of-range run counts are left to the config's own validation (which names the limits).
+  c.runs = static_cast<int>(
+      std::clamp<long long>(top.whole("runs", c.runs, std::numeric_limits<long long>::min() / 2,
+                                      std::numeric_limits<long long>::max() / 2),
+                            -1, 1000000000));
   c.time_limit_s = top.number("time_limit_s", c.time_limit_s);
   c.memory_limit_mb = top.number("memory_limit_mb", c.memory_limit_mb);
   c.goal_tolerance_m = top.number("goal_tolerance_m", c.goal_tolerance_m);

@@ -127,6 +127,29 @@ std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<d
   return out;
 }
 
+long long YamlMap::checkWhole(const std::string& key, double v, long long lo, long long hi,
+                              bool list) const {
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+    fail(key, std::string(list ? "expects whole numbers in [" : "expects a whole number in [") +
+                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<long long>(v);
+}
+
+long long YamlMap::whole(const std::string& key, long long fallback, long long lo, long long hi) {
+  if (!has(key)) return fallback;
+  return checkWhole(key, number(key), lo, hi, false);
+}
+
+std::vector<long long> YamlMap::wholes(const std::string& key,
+                                       const std::vector<long long>& fallback, long long lo,
+                                       long long hi) {
+  if (!has(key)) return fallback;
+  std::vector<long long> out;
+  for (const double v : numbers(key, {})) out.push_back(checkWhole(key, v, lo, hi, true));
+  return out;
+}
+
 std::vector<std::string> YamlMap::strings(const std::string& key,
                                           const std::vector<std::string>& fallback) {
   const YAML::Node n = get(key);

@@ -33,6 +33,12 @@ class YamlMap {
   /// A list of [x, y, z] lists; absent key = empty list.
   std::vector<Vec3> vec3s(const std::string& key);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
+  /// A whole number in [lo, hi] (a YAML number without a fractional part); `fallback` when the
+  /// key is absent. @throws ConfigError naming the key otherwise.
+  long long whole(const std::string& key, long long fallback, long long lo, long long hi);
+  /// A list of whole numbers, each in [lo, hi]; `fallback` when the key is absent.
+  std::vector<long long> wholes(const std::string& key, const std::vector<long long>& fallback,
+                                long long lo, long long hi);
   std::vector<std::string> strings(const std::string& key,
                                    const std::vector<std::string>& fallback);
   /// Every key of this mapping with its scalar value as written (all keys count as read).
@@ -51,6 +57,8 @@ class YamlMap {
  private:
   YAML::Node get(const std::string& key);
   double toNumber(const YAML::Node& n, const std::string& key) const;
+  long long checkWhole(const std::string& key, double v, long long lo, long long hi,
+                       bool list) const;
 
   YAML::Node node_;
   std::string file_;
