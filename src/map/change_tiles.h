@@ -12,8 +12,8 @@ namespace gg::map::detail {
 
 /// The map revision at which each x/y tile of OctoMap keys (OccupancyMap::kTileShift) was last
 /// written, so that a consumer of the map (the coverage meter) can revisit only what changed
-/// since it last looked. A scan stamps every tile of its rays' bounding box, which is a superset
-/// of the tiles its rays touch; a set of cells stamps the tiles of its keys. Not thread safe.
+/// since it last looked: the tiles of the voxels whose state a write changed (or a superset).
+/// Not thread safe.
 class ChangeTiles {
  public:
   static constexpr unsigned kShift = OccupancyMap::kTileShift;
@@ -25,6 +25,18 @@ class ChangeTiles {
         stamps_[OccupancyMap::packTile(tx, ty)] = revision;
       }
     }
+  }
+
+  /// The latest stamp of the tiles holding keys in [x_lo, x_hi] x [y_lo, y_hi] (0: none).
+  std::uint64_t latest(unsigned x_lo, unsigned x_hi, unsigned y_lo, unsigned y_hi) const {
+    std::uint64_t out = 0;
+    for (unsigned tx = x_lo >> kShift; tx <= (x_hi >> kShift); ++tx) {
+      for (unsigned ty = y_lo >> kShift; ty <= (y_hi >> kShift); ++ty) {
+        const auto it = stamps_.find(OccupancyMap::packTile(tx, ty));
+        if (it != stamps_.end()) out = std::max(out, it->second);
+      }
+    }
+    return out;
   }
 
   /// The packed tiles stamped after `since`, in ascending order.

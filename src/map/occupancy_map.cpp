@@ -157,21 +157,10 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
   const Vec3 lo = toLocal(origin);
   const octomap::point3d o(static_cast<float>(lo.x()), static_cast<float>(lo.y()),
                            static_cast<float>(lo.z()));
-  // Every ray runs from the origin towards its point (shortened at max range), so the box of
-  // the origin and the points holds every voxel the scan writes; one key of margin each side
-  // covers the float rounding of OctoMap's ray walk.
-  Vec2 box_lo = lo.head<2>(), box_hi = lo.head<2>();
-  for (const Vec3& w : points) {
-    const Vec2 p = toLocal(w).head<2>();
-    box_lo = box_lo.cwiseMin(p);
-    box_hi = box_hi.cwiseMax(p);
-  }
-  const double res = config_.resolution;
-  changes_->mark(clampedKey(box_lo.x() - res, res), clampedKey(box_hi.x() + res, res),
-                 clampedKey(box_lo.y() - res, res), clampedKey(box_hi.y() + res, res),
-                 revision_ + 1);
   if (fast_insert_ && detail::ScanIntegrator::supports(*tree_)) {
-    integrator_->insert(*tree_, points, origin_, o, config_.max_range, *inner_);
+    // The integrator stamps the tile of every voxel whose state the scan changes.
+    integrator_->insert(*tree_, points, origin_, o, config_.max_range, *inner_, *changes_,
+                        revision_ + 1);
   } else {
     octomap::Pointcloud& cloud = scratch_;
     cloud.clear();
@@ -187,6 +176,19 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
     // written keys are not known: the next inner refresh is a whole-tree pass.
     integrator_->clear();
     inner_->noteAll();
+    // Every ray runs from the origin towards its point (shortened at max range), so the box of
+    // the origin and the points holds every voxel the scan writes; one key of margin each side
+    // covers the float rounding of OctoMap's ray walk.
+    Vec2 box_lo = lo.head<2>(), box_hi = lo.head<2>();
+    for (const Vec3& w : points) {
+      const Vec2 p = toLocal(w).head<2>();
+      box_lo = box_lo.cwiseMin(p);
+      box_hi = box_hi.cwiseMax(p);
+    }
+    const double res = config_.resolution;
+    changes_->mark(clampedKey(box_lo.x() - res, res), clampedKey(box_hi.x() + res, res),
+                   clampedKey(box_lo.y() - res, res), clampedKey(box_hi.y() + res, res),
+                   revision_ + 1);
   }
   if (update_inner) updateInner();
   ++revision_;
@@ -204,6 +206,7 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
     const Vec3 p = toLocal(w);
     octomap::OcTreeKey key;
     if (!tree_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) continue;
+    if (cellState(key) != state) changes_->mark(key[0], key[0], key[1], key[1], revision_ + 1);
     if (state == CellState::kUnknown) {
       tree_->deleteNode(key);
     } else {
@@ -213,7 +216,6 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
     }
     // deleteNode() refreshes the ancestors itself; noting the key as well costs one more refresh.
     inner_->note(key);
-    changes_->mark(key[0], key[0], key[1], key[1], revision_ + 1);
     // Each write changes only this key's voxel (see ScanIntegrator), so the rest stays exact.
     integrator_->noteSet(key, state);
   }
@@ -226,6 +228,13 @@ void OccupancyMap::setCells(const std::vector<Vec3>& points, CellState state, bo
 
 void OccupancyMap::changedTiles(std::uint64_t since, std::vector<std::uint32_t>& out) const {
   changes_->since(since, out);
+}
+
+std::uint64_t OccupancyMap::lastChange(const Vec2& lo, const Vec2& hi) const {
+  const double res = config_.resolution;
+  const Vec3 a = toLocal(Vec3(lo.x(), lo.y(), 0.0)), b = toLocal(Vec3(hi.x(), hi.y(), 0.0));
+  return changes_->latest(clampedKey(a.x(), res), clampedKey(b.x(), res), clampedKey(a.y(), res),
+                          clampedKey(b.y(), res));
 }
 
 CellState OccupancyMap::cellState(const Vec3& w) const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "change_tiles.h"
+
 namespace gg::map::detail {
 namespace {
 
@@ -220,34 +222,50 @@ void ScanIntegrator::queueMiss(unsigned x, unsigned y, unsigned z) {
 }
 
 const octomap::OcTreeNode* ScanIntegrator::update(octomap::OcTree& tree,
-                                                  const octomap::OcTreeKey& key, bool hit) {
+                                                  const octomap::OcTreeKey& key, bool hit,
+                                                  bool& changed) {
   // OctoMap's updateNode(key, hit, lazy_eval=true) searches the key from the root and then
   // descends again to update it. When the key's leaf exists at full depth, that is one descent
   // and updateNodeLogOdds' arithmetic, repeated here; anything else (a missing or pruned node,
   // change detection) goes to updateNode.
+  changed = true;
   octomap::OcTreeNode* node = tree.getRoot();
   if (node == nullptr || tree.isChangeDetectionEnabled()) return tree.updateNode(key, hit, true);
   const unsigned depth = tree.getTreeDepth();
   for (unsigned d = 0; d < depth; ++d) {
     const unsigned pos = octomap::computeChildIdx(key, static_cast<int>(depth - 1 - d));
-    if (!tree.nodeChildExists(node, pos)) return tree.updateNode(key, hit, true);
+    if (!tree.nodeChildExists(node, pos)) {
+      // A node without children here is a pruned leaf covering the key: the voxel was known,
+      // with that leaf's state. Otherwise the key was never observed.
+      const bool known = !tree.nodeHasChildren(node);
+      const bool was_occupied = known && tree.isNodeOccupied(node);
+      const octomap::OcTreeNode* out = tree.updateNode(key, hit, true);
+      changed = !known || out == nullptr || tree.isNodeOccupied(out) != was_occupied;
+      return out;
+    }
     node = tree.getNodeChild(node, pos);
   }
+  const bool was_occupied = tree.isNodeOccupied(node);
   const float u = hit ? tree.getProbHitLog() : tree.getProbMissLog();
   const float lo = tree.getClampingThresMinLog(), hi = tree.getClampingThresMaxLog();
-  if ((u >= 0 && node->getLogOdds() >= hi) || (u <= 0 && node->getLogOdds() <= lo)) return node;
+  if ((u >= 0 && node->getLogOdds() >= hi) || (u <= 0 && node->getLogOdds() <= lo)) {
+    changed = false;
+    return node;
+  }
   node->addValue(u);
   if (node->getLogOdds() < lo) {
     node->setLogOdds(lo);
   } else if (node->getLogOdds() > hi) {
     node->setLogOdds(hi);
   }
+  changed = tree.isNodeOccupied(node) != was_occupied;
   return node;
 }
 
 void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& points_world,
                             const Vec3& frame_origin, const octomap::point3d& origin,
-                            double max_range, InnerUpdater& written) {
+                            double max_range, InnerUpdater& written, ChangeTiles& changes,
+                            std::uint64_t stamp) {
   beginWrites(tree);
   // A stamp of zero marks never-used slots and blocks, so the generation skips it on wrapping.
   if (++generation_ == 0) {
@@ -308,7 +326,9 @@ void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& poin
   for (const octomap::OcTreeKey& k : misses_) {
     if (isOccupiedEndpoint(packKey(k))) continue;  // OctoMap prefers hits over misses
     written.note(k);
-    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/false);
+    bool changed = false;
+    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/false, changed);
+    if (changed) changes.mark(k[0], k[0], k[1], k[1], stamp);
     Block& b = block(k);
     b.occ[wordOf(k)] &= ~bitOf(k);
     if (node != nullptr && node->getLogOdds() <= clamp_min) b.free[wordOf(k)] |= bitOf(k);
@@ -318,7 +338,9 @@ void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& poin
     // A hit on a clamped-occupied voxel is a no-op in OctoMap (updateNode's early abort).
     if ((b.occ[wordOf(k)] & bitOf(k)) != 0) continue;
     written.note(k);
-    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/true);
+    bool changed = false;
+    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/true, changed);
+    if (changed) changes.mark(k[0], k[0], k[1], k[1], stamp);
     b.free[wordOf(k)] &= ~bitOf(k);
     if (node != nullptr && node->getLogOdds() >= clamp_max) b.occ[wordOf(k)] |= bitOf(k);
   }

@@ -13,6 +13,8 @@
 
 namespace gg::map::detail {
 
+class ChangeTiles;
+
 /// Inserts scans into an octree with exactly the result of OctoMap 1.9.7's
 /// `insertPointCloud(cloud, origin, max_range, lazy_eval=true, discretize=true)`, only faster.
 ///
@@ -50,10 +52,12 @@ class ScanIntegrator {
 
   /// Inserts world points with the sensor at `origin_local` (map frame), converting each point
   /// to the map frame as `world - frame_origin` in double and then to float, as OccupancyMap's
-  /// OctoMap path does. Every key the insertion writes (lazily) is reported to `written`.
+  /// OctoMap path does. Every key the insertion writes (lazily) is reported to `written`, and
+  /// the tile of every voxel whose state (unknown, free, occupied) it changes is stamped with
+  /// `stamp` in `changes`.
   void insert(octomap::OcTree& tree, const std::vector<Vec3>& points_world,
               const Vec3& frame_origin, const octomap::point3d& origin_local, double max_range,
-              InnerUpdater& written);
+              InnerUpdater& written, ChangeTiles& changes, std::uint64_t stamp);
 
   /// Drops the remembered states when the guard of the class comment fails; call it before
   /// writes that are reported with noteSet().
@@ -80,9 +84,10 @@ class ScanIntegrator {
   Block* findBlock(const octomap::OcTreeKey& key);
   void growBlocks();
   void queueMiss(unsigned x, unsigned y, unsigned z);
-  // OctoMap's updateNode(key, hit, lazy_eval=true), with one descent where that suffices.
+  // OctoMap's updateNode(key, hit, lazy_eval=true), with one descent where that suffices;
+  // `changed` tells whether the voxel's state (unknown, free, occupied) changed.
   static const octomap::OcTreeNode* update(octomap::OcTree& tree, const octomap::OcTreeKey& key,
-                                           bool hit);
+                                           bool hit, bool& changed);
   void resetEndpoints(std::size_t n);
   // Inserts the packed key into this scan's endpoint table; returns its slot index and sets
   // `inserted` when it was not there yet.

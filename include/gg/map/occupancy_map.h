@@ -140,10 +140,15 @@ class OccupancyMap {
   static constexpr unsigned kTileShift = 4;
   /// Packs a tile of changedTiles().
   static std::uint32_t packTile(unsigned tx, unsigned ty) { return (tx << 16) | ty; }
-  /// The tiles (packed, ascending) that hold a voxel written by insertScan() or setCells() after
-  /// revision() was `since`; a superset, since a scan marks the tiles of its rays' bounding box.
-  /// Writes from outside the class are not recorded: invalidateCache() changes forgetRevision().
+  /// The tiles (packed, ascending) that hold a voxel whose state (unknown, free, occupied) was
+  /// changed by insertScan() or setCells() after revision() was `since`. Exact for setCells()
+  /// and the fast insertion; OctoMap's own insertion (setFastInsert(false)) marks the tiles of
+  /// its rays' bounding box. Writes from outside the class are not recorded: invalidateCache()
+  /// changes forgetRevision().
   void changedTiles(std::uint64_t since, std::vector<std::uint32_t>& out) const;
+  /// The last revision at which a voxel in a tile meeting the world x/y box [lo, hi] changed
+  /// state (as for changedTiles()); 0 when none did since construction.
+  std::uint64_t lastChange(const Vec2& lo, const Vec2& hi) const;
 
  private:
   MapConfig config_;
