@@ -1,8 +1,13 @@
 #include "gg/map/state_classifier.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <unordered_map>
+#include <utility>
 
 #include "cell_memo.h"
 #include "footprint_cells.h"
@@ -101,6 +106,51 @@ std::string describe(const StateResult& r, const RobotConfig& robot) {
   return buf;
 }
 
+namespace {
+
+std::uint64_t nextClassifierId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
+// A motion of one classifier: its end points, yaw and sample spacing, bit for bit.
+struct MotionKey {
+  std::array<std::uint64_t, 8> bits;
+  bool operator==(const MotionKey& o) const { return bits == o.bits; }
+};
+
+struct MotionKeyHash {
+  std::size_t operator()(const MotionKey& k) const {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (const std::uint64_t b : k.bits) h = (h ^ b) * 0x100000001b3ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+// Motions remembered on this thread for one classifier and map: the result and the map revision
+// at which it was computed. Cleared when another classifier or map asks, when the map forgets
+// voxels (forgetRevision), and when it holds kMaxMotions.
+struct MotionMemory {
+  static constexpr std::size_t kMaxMotions = std::size_t{1} << 18;
+  std::uint64_t owner = 0;
+  const octomap::OcTree* tree = nullptr;
+  std::uint64_t forget = 0;
+  std::unordered_map<MotionKey, std::pair<MotionResult, std::uint64_t>, MotionKeyHash> motions;
+};
+
+MotionMemory& motionMemory() {
+  thread_local MotionMemory memory;
+  return memory;
+}
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+}  // namespace
+
 bool Window::contains(double x, double y) const {
   return std::abs(x - center.x()) <= half_extent.x() && std::abs(y - center.y()) <= half_extent.y();
 }
@@ -110,7 +160,8 @@ StateClassifier::StateClassifier(const OccupancyMap& map, const RobotConfig& rob
       robot_(robot),
       collision_(map.octree(), robot, map.config().occupancy_threshold),
       motion_step_(0.5 * map.resolution()),
-      tolerance_(0.5 * map.resolution()) {}
+      tolerance_(0.5 * map.resolution()),
+      id_(nextClassifierId()) {}
 
 void StateClassifier::setMotionStep(double step) {
   ConfigChecker c("classifier");
@@ -307,6 +358,42 @@ StateResult StateClassifier::classify(const Vec3& p, double yaw) const {
 }
 
 MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, double yaw) const {
+  // Remembered only where the window cannot decide a sample: both ends strictly inside it (the
+  // window is a box, so every sample between them is too), and finite.
+  const auto inside = [this](const Vec3& p) {
+    return !window_ || (std::abs(p.x() - window_->center.x()) < window_->half_extent.x() - 1e-6 &&
+                        std::abs(p.y() - window_->center.y()) < window_->half_extent.y() - 1e-6);
+  };
+  const bool remember = fast_paths_ && from.allFinite() && to.allFinite() && std::isfinite(yaw) &&
+                        inside(from) && inside(to) && map_.addressable(from) &&
+                        map_.addressable(to);
+  if (!remember) return sampleMotion(from, to, yaw);
+  MotionMemory& memory = motionMemory();
+  if (memory.owner != id_ || memory.tree != map_.octree().get() ||
+      memory.forget != map_.forgetRevision()) {
+    memory.motions.clear();
+    memory.owner = id_;
+    memory.tree = map_.octree().get();
+    memory.forget = map_.forgetRevision();
+  }
+  const MotionKey key{{bitsOf(from.x()), bitsOf(from.y()), bitsOf(from.z()), bitsOf(to.x()),
+                       bitsOf(to.y()), bitsOf(to.z()), bitsOf(yaw), bitsOf(motion_step_)}};
+  const auto it = memory.motions.find(key);
+  if (it != memory.motions.end()) {
+    // Every voxel a sample reads lies in a column meeting its footprint disc, within the
+    // footprint radius (plus a voxel) of the segment.
+    const double m = robot_.footprintRadius() + map_.resolution();
+    const Vec2 lo = from.head<2>().cwiseMin(to.head<2>()).array() - m;
+    const Vec2 hi = from.head<2>().cwiseMax(to.head<2>()).array() + m;
+    if (map_.lastChange(lo, hi) <= it->second.second) return it->second.first;
+  }
+  const MotionResult out = sampleMotion(from, to, yaw);
+  if (memory.motions.size() >= MotionMemory::kMaxMotions) memory.motions.clear();
+  memory.motions[key] = {out, map_.revision()};
+  return out;
+}
+
+MotionResult StateClassifier::sampleMotion(const Vec3& from, const Vec3& to, double yaw) const {
   // The map does not change during the call (see the class comment), so the samples share one
   // memo of voxel states; it lives on this thread and is reset for every motion.
   // Inside a MemoScope for this map, the motions of the whole solve share the scope's memo.

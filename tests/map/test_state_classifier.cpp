@@ -1,5 +1,7 @@
 #include <random>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "support/map_builders.h"
 #include <gtest/gtest.h>
@@ -177,6 +179,55 @@ TEST_F(ClassifierTest, MemoScopeNeverChangesAClassification) {
       ASSERT_EQ(fs.reason, es.reason) << a.transpose();
     }
   }
+}
+
+// Remembered motions (classifyMotion's per-thread memory) stay exact across map writes: after
+// an obstacle appears (setCells), a scan carves free space and marks hits (insertScan) and
+// voxels are forgotten, every motion asked again gives the classification of an exact
+// classifier, including the motions whose outcome the writes changed.
+TEST_F(ClassifierTest, RememberedMotionsFollowMapChanges) {
+  StateClassifier remembering(map_, RobotConfig()), exact(map_, RobotConfig());
+  exact.setFastPaths(false);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-3.5, 7.0), step(-2.0, 2.0), yaw(-M_PI, M_PI);
+  std::vector<std::pair<Vec3, Vec3>> motions;
+  std::vector<double> yaws;
+  for (int i = 0; i < 1500; ++i) {
+    const Vec3 a(u(rng), u(rng), 0.75);
+    motions.emplace_back(a, a + Vec3(step(rng), step(rng), 0.0));
+    yaws.push_back(yaw(rng));
+  }
+  const auto expectExact = [&](const char* what, std::vector<MotionResult>* out) {
+    SCOPED_TRACE(what);
+    for (int round = 0; round < 2; ++round) {  // the second round answers from memory
+      for (std::size_t i = 0; i < motions.size(); ++i) {
+        const auto& [a, b] = motions[i];
+        const MotionResult f = remembering.classifyMotion(a, b, yaws[i]);
+        const MotionResult e = exact.classifyMotion(a, b, yaws[i]);
+        ASSERT_EQ(f.state, e.state) << a.transpose() << " -> " << b.transpose();
+        ASSERT_EQ(f.fraction, e.fraction);
+        ASSERT_EQ(f.last_valid, e.last_valid);
+        ASSERT_EQ(f.failure_point, e.failure_point);
+        if (out != nullptr && round == 1) out->push_back(f);
+      }
+    }
+  };
+  std::vector<MotionResult> before, after;
+  expectExact("initial map", &before);
+  test::fillBox(map_, Vec3(0.0, -1.2, 0.3), Vec3(0.9, 0.9, 1.2), CellState::kOccupied);
+  std::vector<Vec3> rays;  // a fan over the unobserved space beyond y = 6, with hits at 8 m
+  for (int i = 0; i <= 60; ++i) rays.emplace_back(-3.0 + 0.15 * i, 8.0, 0.75);
+  map_.insertScan(rays, Vec3(1.5, 3.0, 0.75), /*update_inner=*/false);
+  expectExact("after an obstacle and a scan", &after);
+  int changed = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    changed += before[i].state != after[i].state || before[i].fraction != after[i].fraction;
+  }
+  EXPECT_GT(changed, 20);  // the writes changed what many motions meet
+  std::vector<Vec3> forget;
+  for (double x = -2.85; x < 0.0; x += 0.3) forget.emplace_back(x, 1.05, 0.75);
+  map_.setCells(forget, CellState::kUnknown);
+  expectExact("after forgetting voxels", nullptr);
 }
 
 TEST_F(ClassifierTest, WindowGivesOutsideWindow) {

@@ -130,6 +130,12 @@ class StateClassifier {
   StateResult classify(const Vec3& sensor_position, double yaw = 0.0) const;
   /// Classifies the straight motion between two sensor positions; the robot follows the terrain
   /// (each sample's ground is searched near the previous sample's ground).
+  ///
+  /// Results are remembered per thread (with the fast paths on, for motions inside the window):
+  /// a motion asked again returns the remembered result while no voxel under its swept
+  /// footprint has changed state since (OccupancyMap::lastChange). The exploration planner
+  /// re-checks its previous graph's edges at every solve, and most lie where the map did not
+  /// change; the result is the one a fresh check gives (tested).
   MotionResult classifyMotion(const Vec3& from, const Vec3& to, double yaw = 0.0) const;
 
  private:
@@ -143,6 +149,7 @@ class StateClassifier {
   bool slabObserved(double x, double y, double sensor_z) const;
   bool bodyNearOccupied(double x, double y, double ground_z) const;
   CellState cell(const octomap::OcTreeKey& key) const;
+  MotionResult sampleMotion(const Vec3& from, const Vec3& to, double yaw) const;
 
   const OccupancyMap& map_;
   RobotConfig robot_;
@@ -151,6 +158,7 @@ class StateClassifier {
   double motion_step_;
   double tolerance_;
   bool fast_paths_ = true;
+  std::uint64_t id_;  // identifies the classifier to the per-thread motion memory
 };
 
 }  // namespace gg::map
