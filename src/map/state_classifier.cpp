@@ -1,16 +1,13 @@
 #include "gg/map/state_classifier.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <unordered_map>
-#include <utility>
 
 #include "cell_memo.h"
 #include "footprint_cells.h"
+#include "motion_memory.h"
 
 #include "gg/common/config_checks.h"
 
@@ -111,42 +108,6 @@ namespace {
 std::uint64_t nextClassifierId() {
   static std::atomic<std::uint64_t> next{1};
   return next++;
-}
-
-// A motion of one classifier: its end points, yaw and sample spacing, bit for bit.
-struct MotionKey {
-  std::array<std::uint64_t, 8> bits;
-  bool operator==(const MotionKey& o) const { return bits == o.bits; }
-};
-
-struct MotionKeyHash {
-  std::size_t operator()(const MotionKey& k) const {
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    for (const std::uint64_t b : k.bits) h = (h ^ b) * 0x100000001b3ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
-// Motions remembered on this thread for one classifier and map: the result and the map revision
-// at which it was computed. Cleared when another classifier or map asks, when the map forgets
-// voxels (forgetRevision), and when it holds kMaxMotions.
-struct MotionMemory {
-  static constexpr std::size_t kMaxMotions = std::size_t{1} << 18;
-  std::uint64_t owner = 0;
-  const octomap::OcTree* tree = nullptr;
-  std::uint64_t forget = 0;
-  std::unordered_map<MotionKey, std::pair<MotionResult, std::uint64_t>, MotionKeyHash> motions;
-};
-
-MotionMemory& motionMemory() {
-  thread_local MotionMemory memory;
-  return memory;
-}
-
-std::uint64_t bitsOf(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
 }
 
 }  // namespace
@@ -368,7 +329,7 @@ MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, d
                         inside(from) && inside(to) && map_.addressable(from) &&
                         map_.addressable(to);
   if (!remember) return sampleMotion(from, to, yaw);
-  MotionMemory& memory = motionMemory();
+  detail::MotionMemory& memory = detail::motionMemory();
   if (memory.owner != id_ || memory.tree != map_.octree().get() ||
       memory.forget != map_.forgetRevision()) {
     memory.motions.clear();
@@ -376,8 +337,10 @@ MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, d
     memory.tree = map_.octree().get();
     memory.forget = map_.forgetRevision();
   }
-  const MotionKey key{{bitsOf(from.x()), bitsOf(from.y()), bitsOf(from.z()), bitsOf(to.x()),
-                       bitsOf(to.y()), bitsOf(to.z()), bitsOf(yaw), bitsOf(motion_step_)}};
+  const detail::MotionKey key{{detail::bitsOf(from.x()), detail::bitsOf(from.y()),
+                               detail::bitsOf(from.z()), detail::bitsOf(to.x()),
+                               detail::bitsOf(to.y()), detail::bitsOf(to.z()), detail::bitsOf(yaw),
+                               detail::bitsOf(motion_step_)}};
   const auto it = memory.motions.find(key);
   if (it != memory.motions.end()) {
     // Every voxel a sample reads lies in a column meeting its footprint disc, within the
@@ -388,7 +351,7 @@ MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, d
     if (map_.lastChange(lo, hi) <= it->second.second) return it->second.first;
   }
   const MotionResult out = sampleMotion(from, to, yaw);
-  if (memory.motions.size() >= MotionMemory::kMaxMotions) memory.motions.clear();
+  if (memory.motions.size() >= detail::MotionMemory::kMaxMotions) memory.motions.clear();
   memory.motions[key] = {out, map_.revision()};
   return out;
 }
