@@ -95,22 +95,19 @@ void BM_ChiShape(benchmark::State& state) {
   }
 }
 
+// Every hull benchmark at the same input sizes.
+void hullSizes(benchmark::internal::Benchmark* b) {
+  b->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
-BENCHMARK(BM_BuildHull)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BuildHullAllPoints)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_DelaunayBy, gg::hull::delaunay)
-    ->Name("BM_Delaunay")
-    ->Arg(500)
-    ->Arg(2000)
-    ->Arg(8000)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildHull)->Apply(hullSizes);
+BENCHMARK(BM_BuildHullAllPoints)->Apply(hullSizes);
+BENCHMARK_TEMPLATE(BM_DelaunayBy, gg::hull::delaunay)->Name("BM_Delaunay")->Apply(hullSizes);
 BENCHMARK_TEMPLATE(BM_DelaunayBy, gg::hull::delaunayVoronoi)
     ->Name("BM_DelaunayVoronoi")
-    ->Arg(500)
-    ->Arg(2000)
-    ->Arg(8000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ChiShape)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
+    ->Apply(hullSizes);
+BENCHMARK(BM_ChiShape)->Apply(hullSizes);
 
 BENCHMARK_MAIN();

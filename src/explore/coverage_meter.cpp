@@ -53,6 +53,8 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
   column_area_m2_ = truth.resolution() * truth.resolution();
   column_of_.assign(floor.reachable.size(), -1);
   std::unordered_map<std::uint64_t, std::uint32_t> sensor_index, floor_index;
+  // Each new probe's change-record tile, from the key that found it (grouped below).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> sensor_pairs, floor_pairs;
   for (int j = 0; j < floor.ny; ++j) {
     for (int i = 0; i < floor.nx; ++i) {
       const std::size_t id = floor.index(i, j);
@@ -66,12 +68,18 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
           voxelOf(map, Vec3(xy.x(), xy.y(), ground + robot.sensor_height), &centre);
       const auto [si, s_new] =
           sensor_index.try_emplace(s, static_cast<std::uint32_t>(sensor_probes_.size()));
-      if (s_new) sensor_probes_.push_back({centre, 0});
+      if (s_new) {
+        sensor_pairs.emplace_back(tileOfVoxel(s), si->second);
+        sensor_probes_.push_back({centre, 0});
+      }
       ++sensor_probes_[si->second].columns;
       const std::uint64_t f = voxelOf(map, Vec3(xy.x(), xy.y(), ground - 0.5 * res), &centre);
       const auto [fi, f_new] =
           floor_index.try_emplace(f, static_cast<std::uint32_t>(floor_probes_.size()));
-      if (f_new) floor_probes_.push_back(centre);
+      if (f_new) {
+        floor_pairs.emplace_back(tileOfVoxel(f), fi->second);
+        floor_probes_.push_back(centre);
+      }
       floor_probe_.push_back(fi->second);
     }
   }
@@ -80,19 +88,10 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
   floor_known_.assign(floor_probes_.size(), 0);
 
   // The tiles: those of the probes and those that overlap the world bounds (known volume).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> sensor_pairs, floor_pairs;
   std::vector<std::uint32_t> keys;
+  for (const auto& [tile, probe] : sensor_pairs) keys.push_back(tile);
+  for (const auto& [tile, probe] : floor_pairs) keys.push_back(tile);
   Vec3 centre;
-  for (std::size_t k = 0; k < sensor_probes_.size(); ++k) {
-    const std::uint32_t t = tileOfVoxel(voxelOf(map, sensor_probes_[k].point, &centre));
-    sensor_pairs.emplace_back(t, static_cast<std::uint32_t>(k));
-    keys.push_back(t);
-  }
-  for (std::size_t k = 0; k < floor_probes_.size(); ++k) {
-    const std::uint32_t t = tileOfVoxel(voxelOf(map, floor_probes_[k], &centre));
-    floor_pairs.emplace_back(t, static_cast<std::uint32_t>(k));
-    keys.push_back(t);
-  }
   const std::uint32_t lo = tileOfVoxel(voxelOf(map, bounds_.min, &centre));
   const std::uint32_t hi = tileOfVoxel(voxelOf(map, bounds_.max, &centre));
   for (std::uint32_t tx = lo >> 16; tx <= (hi >> 16); ++tx) {

@@ -349,10 +349,13 @@ MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, d
     const Vec2 lo = from.head<2>().cwiseMin(to.head<2>()).array() - m;
     const Vec2 hi = from.head<2>().cwiseMax(to.head<2>()).array() + m;
     if (map_.lastChange(lo, hi) <= it->second.second) return it->second.first;
+    // The map changed under it: the fresh result replaces the remembered one in place.
+    it->second = {sampleMotion(from, to, yaw), map_.revision()};
+    return it->second.first;
   }
   const MotionResult out = sampleMotion(from, to, yaw);
   if (memory.motions.size() >= detail::MotionMemory::kMaxMotions) memory.motions.clear();
-  memory.motions[key] = {out, map_.revision()};
+  memory.motions.emplace(key, std::make_pair(out, map_.revision()));
   return out;
 }
 

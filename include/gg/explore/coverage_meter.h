@@ -38,13 +38,12 @@ struct Coverage {
 ///
 /// Successive measures of the same map revisit only what changed: the probes and the known
 /// volume are kept per x/y tile of the map (OccupancyMap::kTileShift), and measure() re-queries
-/// the unknown probes and recomputes the volume of the tiles the map reports written since the
-/// last measure (OccupancyMap::changedTiles), since a voxel changes only where the map was
-/// written and a known voxel stays known until the map's forgetRevision() changes (then every
-/// tile is measured again). The explored volume is the sum of the tiles' volumes, each leaf
-/// clipped to its tile and the world bounds, so it equals knownVolume(bounds) up to the order
-/// of the floating-point additions. The map's frame and resolution are fixed by the map given
-/// to the constructor.
+/// the unknown probes and recomputes the volume of the tiles in which the map reports a voxel
+/// whose state changed since the last measure (OccupancyMap::changedTiles); a known voxel stays
+/// known until the map's forgetRevision() changes (then every tile is measured again). The explored
+/// volume is the sum of the tiles' volumes, each leaf clipped to its tile and the world bounds, so
+/// it equals knownVolume(bounds) up to the order of the floating-point additions. The map's frame
+/// and resolution are fixed by the map given to the constructor.
 class CoverageMeter {
  public:
   /// @param[in] map the robot's map (its frame and resolution); measure() takes the map again.
