@@ -25,7 +25,8 @@ void MapConfig::validate() const {
 bool MapConfig::operator==(const MapConfig& o) const {
   return resolution == o.resolution && prob_hit == o.prob_hit && prob_miss == o.prob_miss &&
          clamp_min == o.clamp_min && clamp_max == o.clamp_max &&
-         occupancy_threshold == o.occupancy_threshold && max_range == o.max_range;
+         occupancy_threshold == o.occupancy_threshold && max_range == o.max_range &&
+         keep_occupied == o.keep_occupied;
 }
 
 double RobotConfig::footprintRadius() const {

@@ -160,7 +160,7 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
   if (fast_insert_ && detail::ScanIntegrator::supports(*tree_)) {
     // The integrator stamps the tile of every voxel whose state the scan changes.
     integrator_->insert(*tree_, points, origin_, o, config_.max_range, *inner_, *changes_,
-                        revision_ + 1);
+                        revision_ + 1, config_.keep_occupied);
   } else {
     octomap::Pointcloud& cloud = scratch_;
     cloud.clear();
@@ -171,7 +171,12 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
     }
     // Lazy evaluation with discretisation is 1.6-2x faster; inner nodes must then be refreshed,
     // or FCL, which prunes its descent on inner values, would not see the new obstacles.
-    tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true, /*discretize=*/true);
+    if (config_.keep_occupied) {
+      insertKeepingOccupied(cloud, o);
+    } else {
+      tree_->insertPointCloud(cloud, o, config_.max_range, /*lazy_eval=*/true,
+                              /*discretize=*/true);
+    }
     // The integrator has not seen these writes, so what it remembers may be stale, and the
     // written keys are not known: the next inner refresh is a whole-tree pass.
     integrator_->clear();
@@ -192,6 +197,19 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
   }
   if (update_inner) updateInner();
   ++revision_;
+}
+
+void OccupancyMap::insertKeepingOccupied(const octomap::Pointcloud& cloud,
+                                         const octomap::point3d& origin) {
+  // insertPointCloud's own steps (discrete update, misses, then hits, lazily), except that a
+  // miss on an occupied voxel is skipped (MapConfig::keep_occupied).
+  octomap::KeySet free_cells, occupied_cells;
+  tree_->computeDiscreteUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range);
+  for (const octomap::OcTreeKey& k : free_cells) {
+    const octomap::OcTreeNode* node = tree_->search(k);
+    if (node == nullptr || !tree_->isNodeOccupied(node)) tree_->updateNode(k, false, true);
+  }
+  for (const octomap::OcTreeKey& k : occupied_cells) tree_->updateNode(k, true, true);
 }
 
 void OccupancyMap::updateInner() {

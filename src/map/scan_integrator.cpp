@@ -223,14 +223,22 @@ void ScanIntegrator::queueMiss(unsigned x, unsigned y, unsigned z) {
 
 const octomap::OcTreeNode* ScanIntegrator::update(octomap::OcTree& tree,
                                                   const octomap::OcTreeKey& key, bool hit,
-                                                  bool& changed) {
+                                                  bool keep_occupied, bool& changed) {
   // OctoMap's updateNode(key, hit, lazy_eval=true) searches the key from the root and then
   // descends again to update it. When the key's leaf exists at full depth, that is one descent
   // and updateNodeLogOdds' arithmetic, repeated here; anything else (a missing or pruned node,
   // change detection) goes to updateNode.
   changed = true;
+  const bool keep = keep_occupied && !hit;
   octomap::OcTreeNode* node = tree.getRoot();
-  if (node == nullptr || tree.isChangeDetectionEnabled()) return tree.updateNode(key, hit, true);
+  if (node == nullptr || tree.isChangeDetectionEnabled()) {
+    octomap::OcTreeNode* found = keep && node != nullptr ? tree.search(key) : nullptr;
+    if (found != nullptr && tree.isNodeOccupied(found)) {
+      changed = false;
+      return found;
+    }
+    return tree.updateNode(key, hit, true);
+  }
   const unsigned depth = tree.getTreeDepth();
   for (unsigned d = 0; d < depth; ++d) {
     const unsigned pos = octomap::computeChildIdx(key, static_cast<int>(depth - 1 - d));
@@ -239,6 +247,10 @@ const octomap::OcTreeNode* ScanIntegrator::update(octomap::OcTree& tree,
       // with that leaf's state. Otherwise the key was never observed.
       const bool known = !tree.nodeHasChildren(node);
       const bool was_occupied = known && tree.isNodeOccupied(node);
+      if (keep && was_occupied) {
+        changed = false;
+        return node;
+      }
       const octomap::OcTreeNode* out = tree.updateNode(key, hit, true);
       changed = !known || out == nullptr || tree.isNodeOccupied(out) != was_occupied;
       return out;
@@ -246,6 +258,10 @@ const octomap::OcTreeNode* ScanIntegrator::update(octomap::OcTree& tree,
     node = tree.getNodeChild(node, pos);
   }
   const bool was_occupied = tree.isNodeOccupied(node);
+  if (keep && was_occupied) {
+    changed = false;
+    return node;
+  }
   const float u = hit ? tree.getProbHitLog() : tree.getProbMissLog();
   const float lo = tree.getClampingThresMinLog(), hi = tree.getClampingThresMaxLog();
   if ((u >= 0 && node->getLogOdds() >= hi) || (u <= 0 && node->getLogOdds() <= lo)) {
@@ -265,7 +281,7 @@ const octomap::OcTreeNode* ScanIntegrator::update(octomap::OcTree& tree,
 void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& points_world,
                             const Vec3& frame_origin, const octomap::point3d& origin,
                             double max_range, InnerUpdater& written, ChangeTiles& changes,
-                            std::uint64_t stamp) {
+                            std::uint64_t stamp, bool keep_occupied) {
   beginWrites(tree);
   // A stamp of zero marks never-used slots and blocks, so the generation skips it on wrapping.
   if (++generation_ == 0) {
@@ -327,10 +343,11 @@ void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& poin
     if (isOccupiedEndpoint(packKey(k))) continue;  // OctoMap prefers hits over misses
     written.note(k);
     bool changed = false;
-    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/false, changed);
+    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/false, keep_occupied, changed);
     if (changed) changes.mark(k[0], k[0], k[1], k[1], stamp);
     Block& b = block(k);
-    b.occ[wordOf(k)] &= ~bitOf(k);
+    // A kept voxel may still be clamped occupied; any other miss leaves it below the clamp.
+    if (node == nullptr || node->getLogOdds() < clamp_max) b.occ[wordOf(k)] &= ~bitOf(k);
     if (node != nullptr && node->getLogOdds() <= clamp_min) b.free[wordOf(k)] |= bitOf(k);
   }
   for (const octomap::OcTreeKey& k : hits_) {
@@ -339,7 +356,7 @@ void ScanIntegrator::insert(octomap::OcTree& tree, const std::vector<Vec3>& poin
     if ((b.occ[wordOf(k)] & bitOf(k)) != 0) continue;
     written.note(k);
     bool changed = false;
-    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/true, changed);
+    const octomap::OcTreeNode* node = update(tree, k, /*hit=*/true, keep_occupied, changed);
     if (changed) changes.mark(k[0], k[0], k[1], k[1], stamp);
     b.free[wordOf(k)] &= ~bitOf(k);
     if (node != nullptr && node->getLogOdds() >= clamp_max) b.occ[wordOf(k)] |= bitOf(k);

@@ -54,10 +54,12 @@ class ScanIntegrator {
   /// to the map frame as `world - frame_origin` in double and then to float, as OccupancyMap's
   /// OctoMap path does. Every key the insertion writes (lazily) is reported to `written`, and
   /// the tile of every voxel whose state (unknown, free, occupied) it changes is stamped with
-  /// `stamp` in `changes`.
+  /// `stamp` in `changes`. With `keep_occupied`, misses skip voxels that are occupied
+  /// (MapConfig::keep_occupied).
   void insert(octomap::OcTree& tree, const std::vector<Vec3>& points_world,
               const Vec3& frame_origin, const octomap::point3d& origin_local, double max_range,
-              InnerUpdater& written, ChangeTiles& changes, std::uint64_t stamp);
+              InnerUpdater& written, ChangeTiles& changes, std::uint64_t stamp,
+              bool keep_occupied = false);
 
   /// Drops the remembered states when the guard of the class comment fails; call it before
   /// writes that are reported with noteSet().
@@ -85,9 +87,10 @@ class ScanIntegrator {
   void growBlocks();
   void queueMiss(unsigned x, unsigned y, unsigned z);
   // OctoMap's updateNode(key, hit, lazy_eval=true), with one descent where that suffices;
-  // `changed` tells whether the voxel's state (unknown, free, occupied) changed.
+  // `changed` tells whether the voxel's state (unknown, free, occupied) changed. A miss with
+  // `keep_occupied` leaves an occupied voxel as it is.
   static const octomap::OcTreeNode* update(octomap::OcTree& tree, const octomap::OcTreeKey& key,
-                                           bool hit, bool& changed);
+                                           bool hit, bool keep_occupied, bool& changed);
   void resetEndpoints(std::size_t n);
   // Inserts the packed key into this scan's endpoint table; returns its slot index and sets
   // `inserted` when it was not there yet.

@@ -220,6 +220,38 @@ TEST(OccupancyMapFastInsertTest, FarFrameScansGiveTheReferenceTree) {
   driveRailingRoom(maps, far);
 }
 
+TEST(OccupancyMapFastInsertTest, KeepOccupiedScansGiveTheReferenceTree) {
+  MapConfig c;
+  c.keep_occupied = true;
+  MapPair maps{c};
+  driveRailingRoom(maps, Vec3::Zero());
+}
+
+// With keep_occupied a voxel that two hits made occupied stays occupied while later rays pass
+// through it (a rail between the rays); OctoMap's rule lets the misses clear it. setCells()
+// still clears a kept voxel.
+TEST(OccupancyMapTest, KeptVoxelsSurviveTheMissesOfLaterRays) {
+  const Vec3 origin(0.15, 0.15, 0.15);
+  const Vec3 rail(1.05, 0.15, 0.15), beyond(3.05, 0.15, 0.15);
+  for (const bool keep : {false, true}) {
+    for (const bool fast : {true, false}) {
+      MapConfig c;
+      c.keep_occupied = keep;
+      OccupancyMap map{c};
+      map.setFastInsert(fast);
+      map.insertScan({rail}, origin);
+      map.insertScan({rail}, origin);
+      ASSERT_EQ(map.cellState(rail), CellState::kOccupied);
+      for (int i = 0; i < 10; ++i) map.insertScan({beyond}, origin);
+      EXPECT_EQ(map.cellState(rail), keep ? CellState::kOccupied : CellState::kFree)
+          << "keep " << keep << ", fast " << fast;
+      EXPECT_EQ(map.cellState(beyond), CellState::kOccupied);
+      map.setCells({rail}, CellState::kFree);
+      EXPECT_EQ(map.cellState(rail), CellState::kFree);
+    }
+  }
+}
+
 // Random scans: hits and misses, points on voxel faces, duplicates, points in the sensor's own
 // voxel, ranges around the insertion range, far points whose keys wrap, repeated origins, and
 // pruned free and occupied regions in the tree.

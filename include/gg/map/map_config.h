@@ -12,6 +12,12 @@ struct MapConfig {
   double clamp_max = 0.97;           ///< Upper clamping probability.
   double occupancy_threshold = 0.7;  ///< A voxel at or above this probability is occupied.
   double max_range = 15.0;           ///< Scan insertion range (m); farther points carve free space.
+  /// When true, a scan's misses never lower a voxel that is occupied (at or above the
+  /// threshold); only setCells() clears it. OctoMap's own rule (false) lets the rays that pass
+  /// between the rails of a railing clear the 0.3 m voxel the rails occupy a fifth of, so the
+  /// robot's map loses the thin obstacle it has seen; in a static world with a noise-free
+  /// sensor a hit means the voxel holds a surface, which is what the collision check needs.
+  bool keep_occupied = false;
 
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;

@@ -151,6 +151,9 @@ class OccupancyMap {
   std::uint64_t lastChange(const Vec2& lo, const Vec2& hi) const;
 
  private:
+  // The reference insertion with MapConfig::keep_occupied (cloud and origin in the map frame).
+  void insertKeepingOccupied(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
+
   MapConfig config_;
   Vec3 origin_ = Vec3::Zero();
   std::shared_ptr<octomap::OcTree> tree_;
