@@ -25,6 +25,9 @@ map:                # DSVP's indoor OctoMap
   resolution: 0.3
   occupancy_threshold: 0.7
   max_range: 15.0
+  # Misses never clear an occupied voxel (the library default is OctoMap's rule, false): the
+  # rays between a railing's rails would clear the voxel the rails occupy a fifth of.
+  keep_occupied: true
 planner:            # ExplorationRRG (declareParam names); the window follows gain
   min_extension: 0.8
   max_extension: 1.0
@@ -59,6 +62,8 @@ loop:
   control_dt_s: 0.05
   turn_in_place_deg: 5.0
   waypoint_tolerance_m: 0.1
+  lookahead_m: 2.0
+  planning_margin_m: 0.05   # the planner's body is 5 cm larger than the true one
   replan_period_s: 2.0
   no_gain_windows: 2
   clean_radius_m: 3.0

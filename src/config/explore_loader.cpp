@@ -57,6 +57,7 @@ void readMap(YamlMap& m, map::MapConfig& c) {
   c.clamp_max = m.number("clamp_max", c.clamp_max);
   c.occupancy_threshold = m.number("occupancy_threshold", c.occupancy_threshold);
   c.max_range = m.number("max_range", c.max_range);
+  c.keep_occupied = m.boolean("keep_occupied", c.keep_occupied);
 }
 
 void readLoop(YamlMap& m, explore::LoopConfig& l) {
@@ -67,6 +68,8 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.waypoint_tolerance_m = m.number("waypoint_tolerance_m", l.waypoint_tolerance_m);
   l.replan_period_s = m.number("replan_period_s", l.replan_period_s);
   l.lookahead_m = m.number("lookahead_m", l.lookahead_m);
+  l.planning_margin_m = m.number("planning_margin_m", l.planning_margin_m);
+  l.backoff_m = m.number("backoff_m", l.backoff_m);
   l.no_gain_windows = integer(m, "no_gain_windows", l.no_gain_windows);
   l.clean_radius_m = m.number("clean_radius_m", l.clean_radius_m);
   l.progress_timeout_s = m.number("progress_timeout_s", l.progress_timeout_s);

@@ -13,6 +13,8 @@ void LoopConfig::validate() const {
   c.positive("waypoint_tolerance_m", waypoint_tolerance_m);
   c.positive("replan_period_s", replan_period_s);
   c.nonNegative("lookahead_m", lookahead_m);
+  c.inRange("planning_margin_m", planning_margin_m, 0.0, 0.5);
+  c.inRange("backoff_m", backoff_m, 0.0, 5.0);
   c.require(no_gain_windows >= 1, "no_gain_windows must be >= 1");
   c.nonNegative("clean_radius_m", clean_radius_m);
   c.nonNegative("progress_timeout_s", progress_timeout_s);

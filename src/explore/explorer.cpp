@@ -68,7 +68,11 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   floor = world::analyzeFloor(truth, config.robot);
   map = std::make_unique<map::OccupancyMap>(config.map,
                                             map::chooseFrameOrigin(truth.bounds(), config.map));
-  classifier = std::make_shared<map::StateClassifier>(*map, config.robot);
+  map::RobotConfig planning_robot = config.robot;
+  planning_robot.radius += config.loop.planning_margin_m;
+  planning_robot.length += 2.0 * config.loop.planning_margin_m;
+  planning_robot.width += 2.0 * config.loop.planning_margin_m;
+  classifier = std::make_shared<map::StateClassifier>(*map, planning_robot);
   lidar = std::make_unique<sensor::SimulatedLidar>(truth.grid(),
                                                    sensor::lidarConfigFor(truth, config.sensor));
   coverage = std::make_unique<CoverageMeter>(truth, floor, config.robot, *map);
@@ -223,6 +227,30 @@ void Explorer::Impl::startup() {
   }
 }
 
+void Explorer::Impl::backOff(Stage stage) {
+  // Back through the recorded positions (in reverse, keeping the heading), one control step
+  // each: the trajectory holds one sample per control step.
+  if (config.loop.backoff_m <= 0.0) return;
+  // The last 200 s of samples are more than any way back needs.
+  const std::size_t n = result.trajectory.size(), first = n > 4000 ? n - 4000 : 0;
+  std::vector<Vec2> visited;
+  visited.reserve(n - first);
+  for (std::size_t i = first; i < n; ++i) visited.push_back(result.trajectory[i].sensor.head<2>());
+  for (const Vec2& p : wayBack(visited, Vec2(pose.x, pose.y), config.loop.backoff_m)) {
+    const double ground = driver->reachableGround(p.x(), p.y());
+    if (!std::isfinite(ground)) return;
+    const double d = (p - Vec2(pose.x, pose.y)).norm();
+    pose.x = p.x();
+    pose.y = p.y();
+    pose.ground_z = ground;
+    result.distance_m += d;
+    t += config.loop.control_dt_s;
+    updateSensor();
+    record(stage);
+    sense(false);
+  }
+}
+
 Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
   const double dt = config.loop.control_dt_s;
   const double t_end = t + max_time_s;
@@ -240,9 +268,11 @@ Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
       const Vec2 refused = from + dir * config.loop.max_speed_mps * dt;
       result.collisions.push_back(CollisionEvent{t, from, refused});
       feelContact(refused);
+      blocked_index = driver->nextIndex();
       driver->clearPath();
       record(stage);
       sense(false);
+      backOff(stage);
       return Drive::kBlocked;
     }
     updateSensor();

@@ -1,6 +1,7 @@
 #ifndef GG_SRC_EXPLORE_EXPLORER_IMPL_H_
 #define GG_SRC_EXPLORE_EXPLORER_IMPL_H_
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -34,6 +35,8 @@ struct Explorer::Impl {
   void startup();
   // Drives the driver's path for at most max_time_s of simulated time.
   Drive drive(Stage stage, double max_time_s);
+  // Reverses along the recorded trajectory by LoopConfig::backoff_m after a refused step.
+  void backOff(Stage stage);
   gain::ExplorationRanker& shadowRanker();
 
   // explorer_run.cpp
@@ -47,6 +50,9 @@ struct Explorer::Impl {
   void snapshot(const IterationRecord& rec);
   // Removes the edges of a global path that the robot's map now shows blocked.
   void dropBlockedEdges(const std::vector<int>& path);
+  // What a global drive's ending teaches: blocked edges go, targets that cannot be reached or
+  // have been looked at are given up.
+  void afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path);
   // Drives back to the start along the global graph (LoopConfig::return_home).
   std::optional<Termination> returnHome();
   void finish(Termination why);
@@ -77,6 +83,12 @@ struct Explorer::Impl {
   double scan_ms = 0.0;  // since the last iteration
   int no_gain_windows = 0;
   int root_node = -1;  // the global node of the last local graph's root
+  // The frontier the last frontier relocation drives to, if it was one.
+  std::optional<Vec2> relocation_frontier;
+  // The path index of the waypoint the robot was driving to when a step was last refused.
+  std::size_t blocked_index = 0;
+  // How often the robot was stopped short of each relocation target (x, y in cm).
+  std::map<std::pair<long long, long long>, int> stopped_short;
   std::vector<double> gain_scratch[2];
   /// Ground-truth obstacle voxels the robot has touched: written into its map again after every
   /// scan, since the misses of later scans would otherwise clear a thin rail's voxel again.

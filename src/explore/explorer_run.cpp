@@ -108,20 +108,57 @@ void Explorer::Impl::snapshot(const IterationRecord& rec) {
 
 std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(
     int from, double min_distance) {
-  // Newest frontier first: the global-graph node closest to it (x/y, same storey) that the robot
-  // is not already standing at and that A* reaches. A frontier without such a node is given up;
-  // one within min_distance (beyond the clean radius) is skipped and kept.
+  // The frontier cluster nearest along the global graph, in two passes. The first takes DSVP's
+  // kind of target: clusters of at least three frontiers (a lone one is a hole the LiDAR left
+  // in a wall or floor), reached at the global-graph node x/y-closest to the cluster's frontier
+  // nearest the robot (same storey) that sees it, so that a frontier behind a wall does not
+  // count. The second takes any cluster at that frontier's x/y-closest node, as a frontier
+  // behind a door may be seen by no node yet. A cluster whose node the robot stands at or
+  // cannot reach is given up; one within min_distance (beyond the clean radius) is skipped.
+  // Nearest first, not DSVP's newest first: the newest frontiers lie where the robot has just
+  // been, often pockets it cannot see into, and chasing them one by one left whole corridors
+  // unexplored when the run stalled (default world, seeds 2 and 5).
+  const std::vector<Frontiers::Frontier> list = frontiers.list();
+  if (list.empty()) return std::nullopt;
+  const std::vector<std::vector<int>> groups =
+      Frontiers::clusters(list, 1.5 * config.loop.frontier_lattice_m);
+  const std::vector<double> cost = graph.distancesFrom(from);
   const Vec2 robot = graph.nodes()[from].head<2>();
-  for (const Frontiers::Frontier& f : frontiers.list()) {
-    const int node =
-        graph.nearestWithin(f.position, config.loop.frontier_reach_m, config.robot.max_step + 0.5);
-    const double d = node >= 0 ? (graph.nodes()[node].head<2>() - robot).norm() : 0.0;
-    if (node >= 0 && d > config.loop.clean_radius_m && d <= min_distance) continue;
-    if (node >= 0 && d > config.loop.clean_radius_m) {
-      std::vector<int> path = graph.shortestPath(from, node);
-      if (!path.empty()) return std::make_pair(Candidate{node, f.iteration, 0.0}, std::move(path));
+  const double max_dz = config.robot.max_step + 0.5;
+  for (const bool strict : {true, false}) {
+    int best_node = -1, best_frontier = -1;
+    std::vector<Vec2> give_up;
+    for (const std::vector<int>& g : groups) {
+      if (strict && g.size() < 3) continue;
+      int rep = g.front();
+      for (int k : g) {
+        const double dk = (list[k].position.head<2>() - robot).squaredNorm();
+        if (dk < (list[rep].position.head<2>() - robot).squaredNorm()) rep = k;
+      }
+      const Vec3& f = list[rep].position;
+      const int node =
+          strict ? graph.nearestWithin(
+                       f, config.loop.frontier_reach_m, max_dz,
+                       [&](int n) { return Frontiers::visible(*map, graph.nodes()[n], f); })
+                 : graph.nearestWithin(f, config.loop.frontier_reach_m, max_dz);
+      if (strict && node < 0) continue;  // left to the second pass
+      const double d = node >= 0 ? (graph.nodes()[node].head<2>() - robot).norm() : 0.0;
+      if (node < 0 || d <= config.loop.clean_radius_m || !std::isfinite(cost[node])) {
+        give_up.push_back(f.head<2>());
+        continue;
+      }
+      if (d <= min_distance) continue;
+      if (best_node < 0 || cost[node] < cost[best_node]) {
+        best_node = node;
+        best_frontier = rep;
+      }
     }
-    frontiers.clean(f.position.head<2>());
+    for (const Vec2& p : give_up) frontiers.clean(p);
+    if (best_node >= 0) {
+      relocation_frontier = list[best_frontier].position.head<2>();
+      return std::make_pair(Candidate{best_node, list[best_frontier].iteration, 0.0},
+                            graph.shortestPath(from, best_node));
+    }
   }
   return std::nullopt;
 }
@@ -131,29 +168,32 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   // The local stage has just looked around the robot and found nothing worth driving to.
   graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
   frontiers.clean(sensor.head<2>());
+  relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
   std::optional<std::pair<Candidate, std::vector<int>>> relocation;
   if (from >= 0 && escape) {
     // The watchdog fired: the local stage kept choosing viewpoints here whose gain the LiDAR
-    // never realised (unknown pockets it cannot see into). Leave the window: the most recent
-    // candidate beyond it (the ones within are dropped; a new local graph scores them again),
-    // else the newest frontier beyond it.
+    // never realised (unknown pockets it cannot see into, or explored space outside the
+    // current hull). Leave the window for the newest frontier beyond it, where the map itself
+    // says something is unknown; else the most recent candidate beyond it.
     const double escape_m = config.gain.window_half_extent_m.head<2>().minCoeff();
-    relocation = graph.relocation(from, escape_m);
+    relocation = frontierRelocation(from, escape_m);
     if (relocation) {
-      rec.outcome = Outcome::kGlobalPlan;
+      rec.outcome = Outcome::kFrontierPlan;
     } else {
-      relocation = frontierRelocation(from, escape_m);
-      if (relocation) rec.outcome = Outcome::kFrontierPlan;
+      relocation = graph.relocation(from, escape_m);
+      if (relocation) rec.outcome = Outcome::kGlobalPlan;
     }
   }
   if (!relocation && from >= 0) {
-    relocation = graph.relocation(from, config.loop.clean_radius_m);
+    // DSVP relocates to global frontiers; the candidates (nodes of positive gain) are the
+    // fallback when none is reachable.
+    relocation = frontierRelocation(from, 0.0);
     if (relocation) {
-      rec.outcome = Outcome::kGlobalPlan;
+      rec.outcome = Outcome::kFrontierPlan;
     } else {
-      relocation = frontierRelocation(from, 0.0);
-      if (relocation) rec.outcome = Outcome::kFrontierPlan;
+      relocation = graph.relocation(from, config.loop.clean_radius_m);
+      if (relocation) rec.outcome = Outcome::kGlobalPlan;
     }
   }
   rec.frontiers = frontiers.size();
@@ -174,10 +214,43 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   driver->setPath(waypoints);
   local->adopt(waypoints);
   const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
-  if (d == Drive::kObstacle) dropBlockedEdges(relocation->second);
-  // A target the robot could not reach is given up, so it is not chosen again.
-  if (d == Drive::kBlocked) graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
+  afterRelocation(d, target, relocation->second);
   return std::nullopt;
+}
+
+void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
+                                     const std::vector<int>& path) {
+  const Vec2 goal =
+      relocation_frontier ? *relocation_frontier : graph.nodes()[target.node].head<2>();
+  const auto giveUp = [&] {
+    graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
+    if (relocation_frontier) frontiers.clean(*relocation_frontier);
+  };
+  if (d == Drive::kObstacle) {
+    dropBlockedEdges(path);
+    // A target the robot was stopped short of twice is given up: the map keeps showing the
+    // graph's ways to it blocked (default world, seed 2: one frontier chosen three times in
+    // 120 s, never reached, until the run stalled).
+    const std::pair<long long, long long> key(std::llround(goal.x() * 100.0),
+                                              std::llround(goal.y() * 100.0));
+    if (++stopped_short[key] >= 2) giveUp();
+  }
+  // At the node of a frontier the robot has looked at it while arriving: if the frontier is
+  // still there, the LiDAR cannot see it from where the graph reaches, and the local stage
+  // takes over from here. Without this the watchdog sent the robot back to the same frontier
+  // node every 40 s for 300 s (default world, seed 3).
+  if (d == Drive::kReached && relocation_frontier) frontiers.clean(*relocation_frontier);
+  if (d == Drive::kBlocked) {
+    // The ground truth refused a step on the edge being driven: that edge goes whatever the
+    // map says of it (the map may not explain the refusal), the others the map now shows
+    // blocked go too, and the target is given up, so that the same refusal cannot repeat at
+    // every iteration (default world, seed 2, at the pit's edge: over 500 refusals in a row).
+    if (blocked_index >= 1 && blocked_index < path.size()) {
+      graph.removeEdge(path[blocked_index - 1], path[blocked_index]);
+    }
+    dropBlockedEdges(path);
+    giveUp();
+  }
 }
 
 void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {

@@ -72,6 +72,59 @@ void Frontiers::clean(const Vec2& p) {
   }
 }
 
+std::size_t Frontiers::neighbours(const Vec2& p, double radius) const {
+  const double r2 = radius * radius;
+  std::size_t n = 0;
+  for (const auto& [k, f] : frontiers_) {
+    const double d2 = (f.position.head<2>() - p).squaredNorm();
+    if (d2 > 0.0 && d2 <= r2) ++n;
+  }
+  return n;
+}
+
+std::vector<std::vector<int>> Frontiers::clusters(const std::vector<Frontier>& frontiers,
+                                                  double link) {
+  // Union-find over the pairs within `link`; a few hundred frontiers, so all pairs.
+  const int n = static_cast<int>(frontiers.size());
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  const auto root = [&parent](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const double l2 = link * link;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const Vec2 d = frontiers[i].position.head<2>() - frontiers[j].position.head<2>();
+      if (d.squaredNorm() <= l2) parent[root(j)] = root(i);
+    }
+  }
+  std::vector<std::vector<int>> out;
+  std::vector<int> slot(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int r = root(i);
+    if (slot[r] < 0) {
+      slot[r] = static_cast<int>(out.size());
+      out.emplace_back();
+    }
+    out[slot[r]].push_back(i);
+  }
+  return out;
+}
+
+bool Frontiers::visible(const map::OccupancyMap& map, const Vec3& from, const Vec3& f) {
+  // Samples at half a voxel: a wall a voxel thick cannot fall between two of them.
+  const double step = 0.5 * map.resolution();
+  const Vec3 d = f - from;
+  const int n = static_cast<int>(std::ceil(d.norm() / step));
+  for (int i = 1; i < n; ++i) {
+    if (map.cellState(from + d * (static_cast<double>(i) / n)) == CellState::kOccupied) {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<Frontiers::Frontier> Frontiers::list() const {
   std::vector<Frontier> out;
   for (const auto& [k, f] : frontiers_) out.push_back(f);

@@ -165,6 +165,29 @@ std::vector<int> GlobalGraph::shortestPath(int from, int to) const {
   return path;
 }
 
+std::vector<double> GlobalGraph::distancesFrom(int from) const {
+  const int n = static_cast<int>(nodes_.size());
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  if (from < 0 || from >= n) return cost;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  cost[from] = 0.0;
+  open.emplace(0.0, from);
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > cost[i]) continue;  // stale entry
+    for (int j : adjacency_[i]) {
+      const double cj = c + (nodes_[j] - nodes_[i]).norm();
+      if (cj < cost[j]) {
+        cost[j] = cj;
+        open.emplace(cj, j);
+      }
+    }
+  }
+  return cost;
+}
+
 int GlobalGraph::nearestWithin(const Vec3& p, double max_xy, double max_dz) const {
   int best = -1;
   double best2 = max_xy * max_xy;
@@ -177,6 +200,22 @@ int GlobalGraph::nearestWithin(const Vec3& p, double max_xy, double max_dz) cons
     }
   }
   return best;
+}
+
+int GlobalGraph::nearestWithin(const Vec3& p, double max_xy, double max_dz,
+                               const std::function<bool(int)>& accept) const {
+  std::vector<std::pair<double, int>> near;
+  const double max2 = max_xy * max_xy;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (std::abs(nodes_[i].z() - p.z()) > max_dz) continue;
+    const double d2 = (nodes_[i].head<2>() - p.head<2>()).squaredNorm();
+    if (d2 <= max2) near.emplace_back(d2, static_cast<int>(i));
+  }
+  std::sort(near.begin(), near.end());
+  for (const auto& [d2, i] : near) {
+    if (accept(i)) return i;
+  }
+  return -1;
 }
 
 int GlobalGraph::nearest(const Vec3& p) const {

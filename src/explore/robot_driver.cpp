@@ -93,4 +93,18 @@ StepResult RobotDriver::step(RobotPose& pose, double dt, double* distance) {
   return StepResult::kMoved;
 }
 
+std::vector<Vec2> wayBack(const std::vector<Vec2>& visited, const Vec2& here, double length) {
+  std::vector<Vec2> back;
+  double covered = 0.0;
+  Vec2 at = here;
+  for (std::size_t i = visited.size(); i-- > 0 && covered < length;) {
+    const double d = (visited[i] - at).norm();
+    if (d < 1e-9) continue;  // turning in place, or the position it stands at
+    back.push_back(visited[i]);
+    covered += d;
+    at = visited[i];
+  }
+  return back;
+}
+
 }  // namespace gg::explore

@@ -126,6 +126,9 @@ TEST(ExploreConfigs, EveryShippedConfigLoads) {
     EXPECT_EQ(f.config.planner_params.at("window_half_x"), "15");
     // The density bonus is off in exploration (see the configs' comment).
     EXPECT_EQ(f.config.gain.ranking.density_coeff, 0.0);
+    // Exploration maps keep occupied voxels (thin rails), the library's MapConfig does not.
+    EXPECT_TRUE(f.config.map.keep_occupied);
+    EXPECT_FALSE(map::MapConfig().keep_occupied);
   }
 }
 

@@ -75,6 +75,21 @@ TEST_F(RobotDriverTest, ABlockedStepIsNotTakenAndIsReported) {
   EXPECT_FALSE(std::isfinite(driver.reachableGround(9.95, 5.0)));
 }
 
+TEST(WayBack, RetracesTheVisitedPositionsNewestFirstUntilLongEnough) {
+  // Driven east in 0.1 m steps, with a turn in place (a repeated position) at x = 0.3.
+  const std::vector<Vec2> visited = {Vec2(0.0, 0.0), Vec2(0.1, 0.0), Vec2(0.2, 0.0), Vec2(0.3, 0.0),
+                                     Vec2(0.3, 0.0), Vec2(0.4, 0.0), Vec2(0.5, 0.0)};
+  const Vec2 here(0.5, 0.0);
+  const std::vector<Vec2> back = wayBack(visited, here, 0.25);
+  ASSERT_EQ(back.size(), 3u);  // 0.4, 0.3, 0.2: the first point at least 0.25 m back
+  EXPECT_TRUE(back[0].isApprox(Vec2(0.4, 0.0)));
+  EXPECT_TRUE(back[1].isApprox(Vec2(0.3, 0.0)));
+  EXPECT_TRUE(back[2].isApprox(Vec2(0.2, 0.0)));
+  EXPECT_EQ(wayBack(visited, here, 5.0).size(), 5u);  // all of it, the repeat once
+  EXPECT_TRUE(wayBack(visited, here, 0.0).empty());
+  EXPECT_TRUE(wayBack({}, here, 1.0).empty());
+}
+
 TEST(WrapAngle, StaysInMinusPiToPi) {
   EXPECT_NEAR(wrapAngle(3.0 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrapAngle(-kPi / 2 - 2 * kPi), -kPi / 2, 1e-12);
@@ -106,6 +121,19 @@ TEST(GlobalGraph, MergesRepeatedNodesAndKeepsEdgesOnce) {
   EXPECT_EQ(g.nearest(Vec3(1.9, 0.1, 0.75)), 2);
   EXPECT_TRUE(g.removeEdge(1, 3));
   EXPECT_TRUE(g.shortestPath(0, 3).empty());
+  // Path lengths along the graph: 0-1-2 and 1-3 were merged, 1-3 is removed above.
+  const std::vector<double> cost = g.distancesFrom(0);
+  EXPECT_DOUBLE_EQ(cost[0], 0.0);
+  EXPECT_DOUBLE_EQ(cost[2], 2.0);
+  EXPECT_TRUE(std::isinf(cost[3]));
+  EXPECT_TRUE(g.distancesFrom(-1).size() == 4u && std::isinf(g.distancesFrom(-1)[0]));
+  // The nearest node (x/y, within the height band) that a predicate accepts, nearest first.
+  const Vec3 p(1.2, 0.9, 0.75);
+  EXPECT_EQ(g.nearestWithin(p, 5.0, 0.5), 3);
+  EXPECT_EQ(g.nearestWithin(p, 5.0, 0.5, [](int n) { return n != 3; }), 1);
+  EXPECT_EQ(g.nearestWithin(p, 5.0, 0.5, [](int n) { return n == 0; }), 0);
+  EXPECT_EQ(g.nearestWithin(p, 0.9, 0.5, [](int n) { return n != 3; }), -1);  // 1 is 0.92 m
+  EXPECT_EQ(g.nearestWithin(p + Vec3(0, 0, 1.0), 5.0, 0.5, [](int) { return true; }), -1);
 }
 
 TEST(GlobalGraph, CandidatesAreRefreshedByNewGraphsAndTakenMostRecentFirst) {
@@ -181,6 +209,13 @@ TEST(Frontiers, FindsUnknownNextToFreeAndNotNextToOccupied) {
     const Vec3& q = p.position;
     EXPECT_TRUE(q.x() < 0.0 || q.y() < 0.0 || q.y() > 9.9 || q.x() > 11.9) << q.transpose();
   }
+  // DSVP's filters for a relocation target: company within 5 m, and the view from a node.
+  ASSERT_FALSE(f.list().empty());
+  const Vec3 q = f.list().front().position;
+  EXPECT_GE(f.neighbours(q.head<2>(), 5.0), 1u);
+  EXPECT_EQ(f.neighbours(q.head<2>(), 0.1), 0u);  // not counting itself
+  EXPECT_TRUE(Frontiers::visible(map, Vec3(4.0, 2.0, z), Vec3(5.25, 2.0, z)));
+  EXPECT_FALSE(Frontiers::visible(map, Vec3(4.0, 5.0, z), Vec3(5.25, 8.0, z)));  // wall between
   // Cleaning gives up on the frontiers near a point for good.
   const std::size_t before = f.size();
   f.clean(Vec2(5.2, 1.0));
@@ -193,6 +228,20 @@ TEST(Frontiers, FindsUnknownNextToFreeAndNotNextToOccupied) {
 // A refused step reports the truth's obstacle cells the body would meet (above the ground
 // clearance, up to the body's top, inside the footprint disc) and the free cells of a pit below
 // the ground; nothing below the clearance, nothing outside the disc.
+TEST(Frontiers, ClustersLinkFrontiersWithinTheLinkDistance) {
+  std::vector<Frontiers::Frontier> f;
+  for (const Vec2& p : {Vec2(0.0, 0.0), Vec2(10.0, 0.0), Vec2(1.0, 0.0), Vec2(2.0, 0.5),
+                        Vec2(11.1, 0.0), Vec2(5.0, 5.0)}) {
+    f.push_back(Frontiers::Frontier{Vec3(p.x(), p.y(), 0.75), 0});
+  }
+  const std::vector<std::vector<int>> c = Frontiers::clusters(f, 1.2);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0], (std::vector<int>{0, 2, 3}));  // a chain: 0-2 1.0 m, 2-3 1.12 m apart
+  EXPECT_EQ(c[1], (std::vector<int>{1, 4}));
+  EXPECT_EQ(c[2], (std::vector<int>{5}));
+  EXPECT_TRUE(Frontiers::clusters({}, 1.2).empty());
+}
+
 TEST(ContactSensing, ReportsWhatTheBodyAndWheelsWouldMeet) {
   world::DenseGrid g(0.1, Vec3(-2, -2, -1), Vec3(3, 2, 2), CellState::kFree);
   const auto set = [&g](const Vec3& lo, const Vec3& hi, CellState s) {

@@ -30,6 +30,18 @@ struct LoopConfig {
   /// motion check) and stops before an obstacle it has just seen (CMU's stack: the local
   /// planner on the terrain map), so it replans instead of driving into it.
   double lookahead_m = 2.0;
+  /// The planner and the lookahead check the robot's body grown by this much (radius, or
+  /// half length and half width); the ground truth checks the true body. The robot's position
+  /// is continuous while the truth and the map are grids, so a plan that only just clears an
+  /// occupied voxel can touch a door jamb that the voxel does not quite cover (default world,
+  /// seeds 2 and 3: the robot grazed door jambs with a 0.3 m radius and no margin).
+  double planning_margin_m = 0.0;
+  /// After a refused step the robot reverses this far along the way it came (a bumper's
+  /// recovery), so that the next plan starts clear of what it touched. Without it the robot's
+  /// own pose was invalid in its map after the contact, the local stage could not plan, and
+  /// every global path began with the same refused step (default world, seed 2, at the pit's
+  /// edge: hundreds of refusals in a row). 0 disables it.
+  double backoff_m = 0.6;
   /// The local stage replans after this much simulated time of driving (or on reaching the
   /// viewpoint): at 2 m/s the robot drives at most 4 m of a plan before the next.
   double replan_period_s = 2.0;
@@ -78,6 +90,13 @@ inline map::RobotConfig assumeLevelRobot() {
   return r;
 }
 
+/// MapConfig's defaults with MapConfig::keep_occupied.
+inline map::MapConfig keepOccupiedMap() {
+  map::MapConfig m;
+  m.keep_occupied = true;
+  return m;
+}
+
 /// Everything an exploration run needs besides the world: one configs/explore/*.yaml.
 struct ExploreConfig {
   /// The robot; unobserved floor is assumed level (DSVP's terrain map), since a VLP-16 at
@@ -85,7 +104,11 @@ struct ExploreConfig {
   /// small room.
   map::RobotConfig robot = assumeLevelRobot();
   sensor::LidarConfig sensor;
-  map::MapConfig map;
+  /// The map keeps occupied voxels against later misses: with OctoMap's rule the 6 cm rails of
+  /// the default world's railing hall were cleared by the rays passing between them, and the
+  /// robot drove into the railing and stayed trapped behind it (default world, seed 4: 3
+  /// collisions and 18.7 % observed; 0 and 58.6 % with the rule).
+  map::MapConfig map = keepOccupiedMap();
   /// ExplorationRRG's parameters (declareParam names); the window follows the gain's.
   std::map<std::string, std::string> planner_params;
   gain::GainConfig gain;

@@ -36,6 +36,18 @@ class Frontiers {
   /// The frontiers, newest first (ties: lattice order), cleaned ones excluded.
   std::vector<Frontier> list() const;
   std::size_t size() const { return frontiers_.size(); }
+  /// How many other frontiers lie within `radius` (x/y) of `p` (DSVP keeps a global frontier
+  /// only with company within 5 m: a lone one is a hole the LiDAR left in a wall or floor).
+  std::size_t neighbours(const Vec2& p, double radius) const;
+  /// The frontiers of list() grouped into clusters: two frontiers within `link` (x/y) of each
+  /// other are in one. Each cluster lists indices into list(), ascending; clusters are ordered
+  /// by their first index (so by their newest frontier).
+  static std::vector<std::vector<int>> clusters(const std::vector<Frontier>& frontiers,
+                                                double link);
+  /// Whether the segment from `from` to the frontier `f` crosses no occupied voxel of `map`
+  /// (DSVP's visibility test of a relocation target: a frontier behind a wall is another
+  /// room's, or outside the building).
+  static bool visible(const map::OccupancyMap& map, const Vec3& from, const Vec3& f);
 
  private:
   bool isFrontier(const map::OccupancyMap& map, const Vec3& p) const;

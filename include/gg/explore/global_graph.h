@@ -2,6 +2,7 @@
 #define GG_EXPLORE_GLOBAL_GRAPH_H_
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -50,10 +51,16 @@ class GlobalGraph {
   std::optional<std::pair<Candidate, std::vector<int>>> relocation(int from, double min_distance);
   /// Shortest path (A* with the Euclidean heuristic) between two nodes; empty when unreachable.
   std::vector<int> shortestPath(int from, int to) const;
+  /// Path lengths on the graph (Dijkstra) from node `from` to every node; infinity where
+  /// unreachable.
+  std::vector<double> distancesFrom(int from) const;
   /// The node nearest to `p` (3-D), or -1 on an empty graph.
   int nearest(const Vec3& p) const;
   /// The node x/y-nearest to `p` within `max_xy` whose height differs by at most `max_dz`, or -1.
   int nearestWithin(const Vec3& p, double max_xy, double max_dz) const;
+  /// The same search, nearest first, for the first node that `accept` takes; -1 when none.
+  int nearestWithin(const Vec3& p, double max_xy, double max_dz,
+                    const std::function<bool(int)>& accept) const;
 
   const std::vector<Vec3>& nodes() const { return nodes_; }
   const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }

@@ -79,6 +79,12 @@ class RobotDriver {
 /// Wraps an angle to (-pi, pi].
 double wrapAngle(double a);
 
+/// The way back after a refused step: the robot's earlier positions `visited` (oldest first,
+/// ending where it stands, `here`), newest first and without repeats, until the way back is at
+/// least `length` long (or the positions run out). Each was reached by an allowed step, so the
+/// robot can reverse through them one by one. Empty when `length` is 0.
+std::vector<Vec2> wayBack(const std::vector<Vec2>& visited, const Vec2& here, double length);
+
 }  // namespace gg::explore
 
 #endif  // GG_EXPLORE_ROBOT_DRIVER_H_
