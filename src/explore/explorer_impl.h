@@ -87,8 +87,8 @@ struct Explorer::Impl {
   std::optional<Vec2> relocation_frontier;
   // The path index of the waypoint the robot was driving to when a step was last refused.
   std::size_t blocked_index = 0;
-  // How often the robot was stopped short of each relocation target (x, y in cm).
-  std::map<std::pair<long long, long long>, int> stopped_short;
+  // Relocation attempts that ended short of or at each target (x, y in whole metres).
+  std::map<std::pair<long long, long long>, int> target_attempts;
   std::vector<double> gain_scratch[2];
   /// Ground-truth obstacle voxels the robot has touched: written into its map again after every
   /// scan, since the misses of later scans would otherwise clear a thin rail's voxel again.

@@ -226,20 +226,26 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
     graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
     if (relocation_frontier) frontiers.clean(*relocation_frontier);
   };
+  // Attempts per target, by the metre cell of its frontier (or node): the representative
+  // frontier of a cluster may move between attempts.
+  const auto attempt = [&] {
+    return ++target_attempts[{std::llround(goal.x()), std::llround(goal.y())}];
+  };
   if (d == Drive::kObstacle) {
     dropBlockedEdges(path);
     // A target the robot was stopped short of twice is given up: the map keeps showing the
     // graph's ways to it blocked (default world, seed 2: one frontier chosen three times in
     // 120 s, never reached, until the run stalled).
-    const std::pair<long long, long long> key(std::llround(goal.x() * 100.0),
-                                              std::llround(goal.y() * 100.0));
-    if (++stopped_short[key] >= 2) giveUp();
+    if (attempt() >= 2) giveUp();
   }
-  // At the node of a frontier the robot has looked at it while arriving: if the frontier is
-  // still there, the LiDAR cannot see it from where the graph reaches, and the local stage
-  // takes over from here. Without this the watchdog sent the robot back to the same frontier
-  // node every 40 s for 300 s (default world, seed 3).
-  if (d == Drive::kReached && relocation_frontier) frontiers.clean(*relocation_frontier);
+  // At the node of a frontier the robot has looked at it while arriving. A frontier still
+  // there at the second arrival is given up: the LiDAR cannot see it from where the graph
+  // reaches. Without this the watchdog sent the robot back to one frontier node every 40 s for
+  // 300 s (default world, seed 3); giving up at the first arrival left a room behind a door
+  // that the 0.3 m voxels narrow to 0.9 m unexplored (seed 1, room N6).
+  if (d == Drive::kReached && relocation_frontier && attempt() >= 2) {
+    frontiers.clean(*relocation_frontier);
+  }
   if (d == Drive::kBlocked) {
     // The ground truth refused a step on the edge being driven: that edge goes whatever the
     // map says of it (the map may not explain the refusal), the others the map now shows
