@@ -63,7 +63,8 @@ loop:
   turn_in_place_deg: 5.0
   waypoint_tolerance_m: 0.1
   lookahead_m: 2.0
-  planning_margin_m: 0.05   # the planner's body is 5 cm larger than the true one
+  planning_margin_m: 0.0
+  backoff_m: 0.6
   replan_period_s: 2.0
   no_gain_windows: 2
   clean_radius_m: 3.0

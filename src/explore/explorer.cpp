@@ -254,6 +254,13 @@ void Explorer::Impl::backOff(Stage stage) {
 Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
   const double dt = config.loop.control_dt_s;
   const double t_end = t + max_time_s;
+  // A global path's edges were valid in the map of their time: what lies ahead is checked
+  // before the first step too, not only after the next scan (four control steps later), or the
+  // robot drove into what it had just touched, again and again.
+  if (stage == Stage::kGlobal && config.loop.lookahead_m > 0.0 && obstacleAhead()) {
+    ++result.obstacle_stops;
+    return Drive::kObstacle;
+  }
   while (driver->hasPath()) {
     if (hooks->stop != nullptr && hooks->stop->load()) return Drive::kStopped;
     if (t >= config.loop.max_sim_time_s) return Drive::kStopped;

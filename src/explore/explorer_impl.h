@@ -43,8 +43,8 @@ struct Explorer::Impl {
   void localIteration(IterationRecord& rec);
   // escape: started by the watchdog, so the target lies beyond the sliding window if possible.
   std::optional<Termination> globalIteration(IterationRecord& rec, bool escape);
-  // A relocation toward the newest reachable global frontier (beyond min_distance, if > 0), or
-  // nullopt.
+  // A relocation toward the nearest reachable global frontier cluster (beyond min_distance, if
+  // > 0), or nullopt.
   std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from,
                                                                            double min_distance);
   void snapshot(const IterationRecord& rec);

@@ -174,8 +174,8 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   if (from >= 0 && escape) {
     // The watchdog fired: the local stage kept choosing viewpoints here whose gain the LiDAR
     // never realised (unknown pockets it cannot see into, or explored space outside the
-    // current hull). Leave the window for the newest frontier beyond it, where the map itself
-    // says something is unknown; else the most recent candidate beyond it.
+    // current hull). Leave the window for the nearest frontier cluster beyond it, where the map
+    // itself says something is unknown; else the most recent candidate beyond it.
     const double escape_m = config.gain.window_half_extent_m.head<2>().minCoeff();
     relocation = frontierRelocation(from, escape_m);
     if (relocation) {

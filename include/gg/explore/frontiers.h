@@ -10,8 +10,8 @@
 
 namespace gg::explore {
 
-/// DSVP's global frontiers (dual_state_frontier.cpp), the global stage's fallback when no node
-/// of any local graph had a positive gain left: points of a lattice at sensor height that are
+/// DSVP's global frontiers (dual_state_frontier.cpp), the global stage's relocation targets
+/// (the positive-gain candidates are its fallback): points of a lattice at sensor height that are
 /// unknown in the robot's map, with a free and no occupied x/y neighbour voxel. They do not
 /// depend on the deciding gain, so both methods relocate to the same kind of target.
 ///
