@@ -34,7 +34,9 @@ struct LoopConfig {
   /// half length and half width); the ground truth checks the true body. The robot's position
   /// is continuous while the truth and the map are grids, so a plan that only just clears an
   /// occupied voxel can touch a door jamb that the voxel does not quite cover (default world,
-  /// seeds 2 and 3: the robot grazed door jambs with a 0.3 m radius and no margin).
+  /// seeds 2 and 3: the robot grazed door jambs with a 0.3 m radius and no margin). Off by
+  /// default: 5 cm made a 1.2 m door, which the 0.3 m voxels narrow to 0.9 m, impassable for
+  /// the planner on two of five seeds of the two-room test world.
   double planning_margin_m = 0.0;
   /// After a refused step the robot reverses this far along the way it came (a bumper's
   /// recovery), so that the next plan starts clear of what it touched. Without it the robot's
