@@ -60,7 +60,7 @@ loop:
   max_speed_mps: 2.0
   max_yaw_rate_dps: 90.0
   control_dt_s: 0.05
-  turn_in_place_deg: 5.0
+  turn_in_place_deg: 0.0
   waypoint_tolerance_m: 0.1
   lookahead_m: 2.0
   planning_margin_m: 0.0

@@ -33,7 +33,13 @@ std::optional<Vec3> repeatedRefusalBlock(const std::vector<Vec2>& earlier, const
                                          const map::RobotConfig& robot, double map_resolution) {
   bool repeated = false;
   for (const Vec2& p : earlier) repeated = repeated || (p - at).norm() < map_resolution;
-  if (!repeated || !((at - from).norm() > 1e-9)) return std::nullopt;
+  if (!repeated) return std::nullopt;
+  return blockAhead(from, at, ground_z, robot, map_resolution);
+}
+
+std::optional<Vec3> blockAhead(const Vec2& from, const Vec2& at, double ground_z,
+                               const map::RobotConfig& robot, double map_resolution) {
+  if (!((at - from).norm() > 1e-9)) return std::nullopt;
   const Vec2 dir = (at - from).normalized();
   const Vec2 block = from + (robot.footprintRadius() + 1.5 * map_resolution) * dir;
   return Vec3(block.x(), block.y(), ground_z + robot.ground_clearance + 0.5 * robot.body_height);

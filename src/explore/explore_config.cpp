@@ -9,7 +9,7 @@ void LoopConfig::validate() const {
   c.positive("max_speed_mps", max_speed_mps);
   c.positive("max_yaw_rate_dps", max_yaw_rate_dps);
   c.inRange("control_dt_s", control_dt_s, 1e-3, 1.0);
-  c.inRange("turn_in_place_deg", turn_in_place_deg, 1.0, 90.0);
+  c.inRange("turn_in_place_deg", turn_in_place_deg, 0.0, 90.0);
   c.positive("waypoint_tolerance_m", waypoint_tolerance_m);
   c.positive("replan_period_s", replan_period_s);
   c.nonNegative("lookahead_m", lookahead_m);

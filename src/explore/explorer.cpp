@@ -59,6 +59,21 @@ const char* toString(Outcome o) {
   return "invalid";
 }
 
+map::RobotConfig planningRobot(const map::RobotConfig& robot, double motion_step, double margin) {
+  // A motion is checked at samples motion_step apart, and between two samples the body can come
+  // closer to a corner than at either: a disc of radius r passing a voxel corner that both
+  // neighbouring samples clear by exactly r dips to sqrt(r^2 - (step/2)^2) from it, 1 cm into
+  // it for r = 0.3 m and 0.15 m samples (default world: door jambs grazed this way). Every
+  // point of the swept disc lies within sqrt(r^2 + (step/2)^2) of the nearest sample, so a
+  // planning disc of that radius covers the sweep; a box grows by half a step on every side.
+  map::RobotConfig out = robot;
+  const double half = 0.5 * motion_step;
+  out.radius = std::sqrt(robot.radius * robot.radius + half * half) + margin;
+  out.length += 2.0 * (half + margin);
+  out.width += 2.0 * (half + margin);
+  return out;
+}
+
 Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
     : truth(t),
       config(c),
@@ -68,15 +83,14 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   floor = world::analyzeFloor(truth, config.robot);
   map = std::make_unique<map::OccupancyMap>(config.map,
                                             map::chooseFrameOrigin(truth.bounds(), config.map));
-  map::RobotConfig planning_robot = config.robot;
-  planning_robot.radius += config.loop.planning_margin_m;
-  planning_robot.length += 2.0 * config.loop.planning_margin_m;
-  planning_robot.width += 2.0 * config.loop.planning_margin_m;
-  classifier = std::make_shared<map::StateClassifier>(*map, planning_robot);
+  const double motion_step = 0.5 * map->resolution();
+  classifier = std::make_shared<map::StateClassifier>(
+      *map, planningRobot(config.robot, motion_step, config.loop.planning_margin_m));
+  classifier->setMotionStep(motion_step);
   lidar = std::make_unique<sensor::SimulatedLidar>(truth.grid(),
                                                    sensor::lidarConfigFor(truth, config.sensor));
   coverage = std::make_unique<CoverageMeter>(truth, floor, config.robot, *map);
-  driver = std::make_unique<RobotDriver>(floor, truth.grid(), config.robot, config.loop);
+  driver = std::make_unique<RobotDriver>(truth, config.robot, config.loop);
   planners::LocalStageConfig local_config;
   local_config.planner_params = config.planner_params;
   local_config.gain = config.gain;
@@ -157,9 +171,15 @@ void Explorer::Impl::feelContact(const Vec2& at) {
       senseContact(truth.grid(), config.robot, pose.ground_z, map->resolution(), at);
   const std::vector<Vec3>& free = contact.free;
   std::vector<Vec3> occupied = contact.occupied;
-  // A step refused again where one was refused before blocks the way ahead in the map.
-  const std::optional<Vec3> block = repeatedRefusalBlock(
-      refusals, Vec2(pose.x, pose.y), at, pose.ground_z, config.robot, map->resolution());
+  // A step refused again where one was refused before blocks the way ahead in the map. So does
+  // a drop at once: the scans that follow hit the floor beside the edge inside the same 0.3 m
+  // voxel and make it ground again, so the free cells alone did not keep the planner away
+  // (default world, seed 2: the same drop refused twice within a second).
+  const Vec2 here(pose.x, pose.y);
+  const std::optional<Vec3> block =
+      !free.empty() ? blockAhead(here, at, pose.ground_z, config.robot, map->resolution())
+                    : repeatedRefusalBlock(refusals, here, at, pose.ground_z, config.robot,
+                                           map->resolution());
   refusals.push_back(at);
   if (block) occupied.push_back(*block);
   map->setCells(free, CellState::kFree, /*update_inner=*/false);
@@ -237,7 +257,7 @@ void Explorer::Impl::backOff(Stage stage) {
   visited.reserve(n - first);
   for (std::size_t i = first; i < n; ++i) visited.push_back(result.trajectory[i].sensor.head<2>());
   for (const Vec2& p : wayBack(visited, Vec2(pose.x, pose.y), config.loop.backoff_m)) {
-    const double ground = driver->reachableGround(p.x(), p.y());
+    const double ground = driver->standableGround(p.x(), p.y(), pose.ground_z);
     if (!std::isfinite(ground)) return;
     const double d = (p - Vec2(pose.x, pose.y)).norm();
     pose.x = p.x();
@@ -271,9 +291,8 @@ Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
     if (r == StepResult::kBlocked) {
       // The ground truth does not allow the step: a collision, reported and never hidden. The
       // robot stays where it is and the plan is abandoned.
-      const Vec2 dir(std::cos(pose.yaw), std::sin(pose.yaw));
-      const Vec2 refused = from + dir * config.loop.max_speed_mps * dt;
-      result.collisions.push_back(CollisionEvent{t, from, refused});
+      const Vec2 refused = driver->refusedAt();
+      result.collisions.push_back(CollisionEvent{t, from, refused, driver->refusalReason()});
       feelContact(refused);
       blocked_index = driver->nextIndex();
       driver->clearPath();

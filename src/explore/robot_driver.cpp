@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace gg::explore {
 
@@ -17,9 +16,9 @@ double wrapAngle(double a) {
   return a - kPi;
 }
 
-RobotDriver::RobotDriver(const world::FloorAnalysis& floor, const world::DenseGrid& grid,
-                         const map::RobotConfig& robot, const LoopConfig& loop)
-    : floor_(floor), grid_(grid), robot_(robot), loop_(loop) {}
+RobotDriver::RobotDriver(const world::GroundTruth& truth, const map::RobotConfig& robot,
+                         const LoopConfig& loop)
+    : robot_(robot), loop_(loop), body_(truth.grid(), robot, truth.unknownCells()) {}
 
 void RobotDriver::setPath(const std::vector<Vec3>& waypoints) {
   path_ = waypoints;
@@ -38,15 +37,6 @@ std::vector<Vec3> RobotDriver::lookahead(double x, double y, double distance) co
   return out;
 }
 
-double RobotDriver::reachableGround(double x, double y) const {
-  const double z = grid_.bounds().min.z() + 0.5 * grid_.resolution();
-  const auto l = grid_.localIndex(Vec3(x, y, z));
-  if (!l) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t c = floor_.index(l->x(), l->y());
-  if (!floor_.reachable[c]) return std::numeric_limits<double>::quiet_NaN();
-  return floor_.ground[c];
-}
-
 void RobotDriver::turn(RobotPose& pose, double dt, double target_yaw) const {
   const double max_turn = loop_.max_yaw_rate_dps * kDegToRad * dt;
   const double error = wrapAngle(target_yaw - pose.yaw);
@@ -54,10 +44,13 @@ void RobotDriver::turn(RobotPose& pose, double dt, double target_yaw) const {
 }
 
 StepResult RobotDriver::step(RobotPose& pose, double dt, double* distance) {
-  // Waypoints the robot already stands on are skipped (the path starts at the robot).
+  // Waypoints the robot already stands on are skipped. The path starts at the robot, so the
+  // first may be skipped within the tolerance; later ones only once the robot stands exactly on
+  // them (every approach ends on the waypoint itself), since skipping one early cuts the corner
+  // the planner went round (default world: door jambs grazed by a few centimetres).
   const Vec2 here(pose.x, pose.y);
-  while (next_ < path_.size() &&
-         (path_[next_].head<2>() - here).norm() <= loop_.waypoint_tolerance_m) {
+  while (next_ < path_.size() && (path_[next_].head<2>() - here).norm() <=
+                                     (next_ == 0 ? loop_.waypoint_tolerance_m : 1e-9)) {
     ++next_;
   }
   if (next_ >= path_.size()) return StepResult::kReached;
@@ -66,7 +59,11 @@ StepResult RobotDriver::step(RobotPose& pose, double dt, double* distance) {
   const double heading = std::atan2(to.y(), to.x());
   const double max_turn = loop_.max_yaw_rate_dps * kDegToRad * dt;
   const double error = wrapAngle(heading - pose.yaw);
-  const double yaw = wrapAngle(pose.yaw + std::clamp(error, -max_turn, max_turn));
+  // Within one step's turn the heading snaps onto the waypoint's bearing, so with
+  // turn_in_place_deg = 0 the robot drives exactly along the straight edges the planner checked.
+  const double yaw = std::abs(error) <= max_turn
+                         ? heading
+                         : wrapAngle(pose.yaw + std::clamp(error, -max_turn, max_turn));
   const double remaining_error = wrapAngle(heading - yaw);
   double advance = 0.0;
   if (std::abs(remaining_error) <= loop_.turn_in_place_deg * kDegToRad) {
@@ -79,9 +76,9 @@ StepResult RobotDriver::step(RobotPose& pose, double dt, double* distance) {
   // Move along the new heading; the last bit lands on the waypoint itself.
   Vec2 next = here + advance * Vec2(std::cos(yaw), std::sin(yaw));
   if (advance >= to.norm() - 1e-9) next = target;
-  const double ground = reachableGround(next.x(), next.y());
-  const double tolerance = 0.5 * grid_.resolution();
-  if (!std::isfinite(ground) || std::abs(ground - pose.ground_z) > robot_.max_step + tolerance) {
+  const double ground = body_.groundAt(next.x(), next.y(), pose.ground_z, &refusal_reason_);
+  if (!std::isfinite(ground)) {
+    refused_at_ = next;
     pose.yaw = yaw;
     return StepResult::kBlocked;
   }

@@ -137,7 +137,8 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   for (std::size_t i = 0; i < r.collisions.size() && i < 100; ++i) {
     const explore::CollisionEvent& c = r.collisions[i];
     o << (i ? ", " : "") << "{\"t_s\": " << num(c.t_s) << ", \"x\": " << num(c.from.x())
-      << ", \"y\": " << num(c.from.y()) << "}";
+      << ", \"y\": " << num(c.from.y()) << ", \"to_x\": " << num(c.to.x())
+      << ", \"to_y\": " << num(c.to.y()) << ", \"reason\": " << quoted(c.reason) << "}";
   }
   o << "],\n";
   // Wall-clock figures: the only part that differs between two runs of one config and seed.

@@ -1,5 +1,6 @@
 // The exploration loop's parts on hand-checked cases: the robot's motion limits and its
 // ground-truth check, and the global graph's merge, A* and relocation candidates.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -7,6 +8,7 @@
 
 #include "gg/config/world_loader.h"
 #include "gg/explore/contact_sensing.h"
+#include "gg/explore/explorer.h"
 #include "gg/explore/frontiers.h"
 #include "gg/explore/global_graph.h"
 #include "gg/explore/robot_driver.h"
@@ -31,7 +33,7 @@ class RobotDriverTest : public ::testing::Test {
 };
 
 TEST_F(RobotDriverTest, DrivesAtTopSpeedAndStopsOnTheWaypoint) {
-  RobotDriver driver(floor_, truth_.grid(), robot_, loop_);
+  RobotDriver driver(truth_, robot_, loop_);
   RobotPose pose{5.0, 5.0, 0.0, 0.0};
   driver.setPath({Vec3(5.0, 5.0, 0.75), Vec3(8.0, 5.0, 0.75)});
   double distance = 0.0;
@@ -45,7 +47,7 @@ TEST_F(RobotDriverTest, DrivesAtTopSpeedAndStopsOnTheWaypoint) {
 }
 
 TEST_F(RobotDriverTest, TurnsInPlaceAtTheTurnRateLimitBeforeDriving) {
-  RobotDriver driver(floor_, truth_.grid(), robot_, loop_);
+  RobotDriver driver(truth_, robot_, loop_);
   RobotPose pose{5.0, 5.0, 0.0, 0.0};
   driver.setPath({Vec3(5.0, 8.0, 0.75)});  // straight north: a 90 degree turn first
   double distance = 0.0;
@@ -54,15 +56,16 @@ TEST_F(RobotDriverTest, TurnsInPlaceAtTheTurnRateLimitBeforeDriving) {
     ASSERT_EQ(driver.step(pose, loop_.control_dt_s, &distance), StepResult::kMoved);
     if (distance == 0.0) ++turning;
   }
-  // 90 deg/s, 4.5 deg per step: the 19th step's turn brings the error to 4.5 deg, within the
-  // 5 degree limit, so the robot advances from that step on.
-  ASSERT_EQ(loop_.turn_in_place_deg, 5.0);
-  EXPECT_EQ(turning, 18);
-  EXPECT_NEAR(pose.yaw, 19 * 4.5 * kPi / 180.0, 1e-9);
+  // 90 deg/s, 4.5 deg per step: 19 steps turn in place, and the 20th snaps the heading onto the
+  // waypoint's bearing (exactly north) and advances, so the robot drives the edge itself.
+  ASSERT_EQ(loop_.turn_in_place_deg, 0.0);
+  EXPECT_EQ(turning, 19);
+  EXPECT_DOUBLE_EQ(pose.yaw, kPi / 2.0);
+  EXPECT_DOUBLE_EQ(pose.x, 5.0);
 }
 
 TEST_F(RobotDriverTest, ABlockedStepIsNotTakenAndIsReported) {
-  RobotDriver driver(floor_, truth_.grid(), robot_, loop_);
+  RobotDriver driver(truth_, robot_, loop_);
   // The wall's inner face is x = 10; the robot's centre cannot come closer than 0.3 m.
   RobotPose pose{9.5, 5.0, 0.0, 0.0};
   driver.setPath({Vec3(11.0, 5.0, 0.75)});
@@ -70,9 +73,37 @@ TEST_F(RobotDriverTest, ABlockedStepIsNotTakenAndIsReported) {
   StepResult r = StepResult::kMoved;
   while (r == StepResult::kMoved) r = driver.step(pose, loop_.control_dt_s, &distance);
   EXPECT_EQ(r, StepResult::kBlocked);
-  EXPECT_LE(pose.x, 9.7 + 1e-9);
-  EXPECT_TRUE(std::isfinite(driver.reachableGround(pose.x, pose.y)));
-  EXPECT_FALSE(std::isfinite(driver.reachableGround(9.95, 5.0)));
+  // The body at 9.7 touches the face (allowed); the next step, to 9.8, would overlap it.
+  EXPECT_NEAR(pose.x, 9.7, 1e-9);
+  EXPECT_TRUE(std::isfinite(driver.standableGround(pose.x, pose.y, pose.ground_z)));
+  EXPECT_FALSE(std::isfinite(driver.standableGround(9.75, 5.0, pose.ground_z)));
+}
+
+TEST(PlanningRobot, SamplesOfTheGrownBodyCoverTheSweptBody) {
+  map::RobotConfig robot;  // cylinder, radius 0.3 m
+  const double step = 0.15;
+  const map::RobotConfig grown = planningRobot(robot, step, 0.0);
+  EXPECT_NEAR(grown.radius, std::sqrt(0.09 + 0.075 * 0.075), 1e-12);
+  EXPECT_NEAR(planningRobot(robot, step, 0.02).radius, grown.radius + 0.02, 1e-12);
+  EXPECT_NEAR(grown.length, robot.length + step, 1e-12);
+  // A 1 m motion sampled every 0.15 m (as the classifier does: ceil(length / step) intervals).
+  // Points the true body touches between samples lie inside the grown body at some sample,
+  // and the true body alone at the samples misses one of them: the corner it grazes.
+  const Vec2 a(0.0, 0.0), b(1.0, 0.0);
+  const int n = static_cast<int>(std::ceil(1.0 / step));
+  bool true_body_misses = false;
+  for (double x = -0.4; x <= 1.4; x += 0.01) {
+    for (double y = -0.4; y <= 0.4; y += 0.005) {
+      const Vec2 p(x, y);
+      const double t = std::clamp(p.x(), 0.0, 1.0);
+      if ((p - Vec2(t, 0.0)).norm() >= robot.radius) continue;  // not touched by the sweep
+      double nearest = 1e9;
+      for (int i = 0; i <= n; ++i) nearest = std::min(nearest, (p - (a + (b - a) * i / n)).norm());
+      EXPECT_LE(nearest, grown.radius + 1e-12) << x << ", " << y;
+      true_body_misses = true_body_misses || nearest > robot.radius;
+    }
+  }
+  EXPECT_TRUE(true_body_misses);
 }
 
 TEST(WayBack, RetracesTheVisitedPositionsNewestFirstUntilLongEnough) {
@@ -297,6 +328,11 @@ TEST(ContactSensing, RepeatedRefusalBlocksTheWayAhead) {
   EXPECT_NEAR(block->z(), 0.17 + robot.ground_clearance + 0.5 * robot.body_height, 1e-12);
   EXPECT_FALSE(repeatedRefusalBlock({Vec2(10.0, -3.3)}, from, at, 0.17, robot, res));  // 0.4 m
   EXPECT_FALSE(repeatedRefusalBlock({from}, from, from, 0.17, robot, res));
+  // The block a drop places at once is the same point, with no earlier refusal needed.
+  const std::optional<Vec3> ahead = blockAhead(from, at, 0.17, robot, res);
+  ASSERT_TRUE(ahead);
+  EXPECT_TRUE(ahead->isApprox(*block));
+  EXPECT_FALSE(blockAhead(from, from, 0.17, robot, res));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "gg/common/error.h"
 #include "gg/config/world_loader.h"
+#include "gg/world/body_check.h"
 #include "gg/world/reachability.h"
 #include "gg/world/world_builder.h"
 
@@ -276,6 +277,32 @@ TEST(UnknownCellsTest, ScannedFloorWithHolesAndSpeckle) {
   const auto far = t.grid().localIndex(Vec3(5.5, 1.5, 0.5));
   ASSERT_TRUE(far.has_value());
   EXPECT_EQ(f.reachable[f.index(far->x(), far->y())], 1);
+}
+
+TEST(BodyCheckTest, TheBodyMayTouchAWallButNotOverlapIt) {
+  const GroundTruth truth = buildWorld(roomSpec());
+  const map::RobotConfig robot;  // radius 0.3 m
+  const BodyCheck body(truth.grid(), robot, truth.unknownCells());
+  const FloorAnalysis floor = analyzeFloor(truth, robot);
+  const auto reachable = [&](double x) {
+    const auto l = truth.grid().localIndex(Vec3(x, 5.0, 0.5));
+    return floor.reachable[floor.index(l->x(), l->y())] == 1;
+  };
+  // The east wall's inner face is x = 10. At x = 9.7 the disc touches it: no overlap.
+  EXPECT_NEAR(body.groundAt(9.7, 5.0, 0.0), 0.0, 1e-9);
+  std::string why;
+  EXPECT_TRUE(std::isnan(body.groundAt(9.71, 5.0, 0.0, &why)));
+  EXPECT_NE(why.find("body collision"), std::string::npos) << why;
+  // The floor analysis quantises the centre to its column: x = 9.7 lies in the column
+  // [9.7, 9.8), whose centre's footprint holds a wall cell, so it refuses the robot 0.3 m from
+  // the face; the column [9.6, 9.7) is standable, and so is 9.65 exactly.
+  EXPECT_FALSE(reachable(9.7));
+  EXPECT_TRUE(reachable(9.65));
+  EXPECT_NEAR(body.groundAt(9.65, 5.0, 0.0), 0.0, 1e-9);
+  // Outside the world, and with the ground far from the reference, it cannot stand.
+  EXPECT_TRUE(std::isnan(body.groundAt(20.0, 5.0, 0.0, &why)));
+  EXPECT_EQ(why, "outside the world");
+  EXPECT_TRUE(std::isnan(body.groundAt(5.0, 5.0, 1.0)));
 }
 
 }  // namespace

@@ -33,6 +33,12 @@ Contact senseContact(const world::DenseGrid& truth, const map::RobotConfig& robo
 /// the ray from `from` to `at`, one map voxel and a half beyond the footprint radius (one voxel
 /// clear of the robot's own body), is to be marked occupied. nullopt for a first refusal and
 /// for a refusal at the robot's own position (no direction).
+/// The obstacle repeatedRefusalBlock() places, for any refusal: the point at body height on the
+/// ray from `from` to `at`, one map voxel and a half beyond the footprint radius; nullopt when
+/// `at` is `from`.
+std::optional<Vec3> blockAhead(const Vec2& from, const Vec2& at, double ground_z,
+                               const map::RobotConfig& robot, double map_resolution);
+
 std::optional<Vec3> repeatedRefusalBlock(const std::vector<Vec2>& earlier, const Vec2& from,
                                          const Vec2& at, double ground_z,
                                          const map::RobotConfig& robot, double map_resolution);

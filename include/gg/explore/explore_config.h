@@ -22,21 +22,23 @@ struct LoopConfig {
   /// The robot turns in place while the heading error exceeds this, else drives and steers. The
   /// planner validates straight edges, so the robot keeps to them: with 20 degrees its arcs cut
   /// corners by a few centimetres and grazed the 0.4 m steps it had planned alongside (railing
-  /// room, seed 3: one collision, none at 5 degrees).
-  double turn_in_place_deg = 5.0;
-  /// A waypoint counts as reached within this distance (m).
+  /// room, seed 3: one collision, none at 5 degrees); with 5 degrees it still grazed door jambs
+  /// whose faces the 0.3 m voxels met exactly (default world). 0 (the default): it turns onto
+  /// each edge exactly and then drives it straight.
+  double turn_in_place_deg = 0.0;
+  /// The path's first waypoint counts as reached within this distance (m); the path starts at the
+  /// robot. Later waypoints are driven onto exactly.
   double waypoint_tolerance_m = 0.1;
   /// At every scan the robot checks this much of its path ahead against its map (the classifier's
   /// motion check) and stops before an obstacle it has just seen (CMU's stack: the local
   /// planner on the terrain map), so it replans instead of driving into it.
   double lookahead_m = 2.0;
   /// The planner and the lookahead check the robot's body grown by this much (radius, or
-  /// half length and half width); the ground truth checks the true body. The robot's position
-  /// is continuous while the truth and the map are grids, so a plan that only just clears an
-  /// occupied voxel can touch a door jamb that the voxel does not quite cover (default world,
-  /// seeds 2 and 3: the robot grazed door jambs with a 0.3 m radius and no margin). Off by
-  /// default: 5 cm made a 1.2 m door, which the 0.3 m voxels narrow to 0.9 m, impassable for
-  /// the planner on two of five seeds of the two-room test world.
+  /// half length and half width) on top of the sweep cover of planningRobot(); the ground
+  /// truth checks the true body. Off by default: with the sweep cover and the exact tracking
+  /// the default world's door jambs are not touched, and 5 cm made a 1.2 m door, which the
+  /// 0.3 m voxels narrow to 0.9 m, impassable for the planner on two of five seeds of the
+  /// two-room test world.
   double planning_margin_m = 0.0;
   /// After a refused step the robot reverses this far along the way it came (a bumper's
   /// recovery), so that the next plan starts clear of what it touched. Without it the robot's

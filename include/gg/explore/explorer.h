@@ -48,6 +48,12 @@ enum class Outcome {
 };
 const char* toString(Outcome o);
 
+/// The body the exploration's planner and look-ahead check: `robot` grown so that the body at
+/// samples `motion_step` apart covers the body swept between them (cylinder radius
+/// sqrt(r^2 + (step/2)^2), box extents + step), plus `margin` (loop.planning_margin_m). The
+/// ground truth checks `robot` itself.
+map::RobotConfig planningRobot(const map::RobotConfig& robot, double motion_step, double margin);
+
 /// One coverage sample (LoopConfig: every coverage period of simulated time).
 struct CoverageSample {
   double t_s = 0.0;
@@ -97,8 +103,9 @@ struct IterationRecord {
 /// A collision: a control step the ground truth did not allow.
 struct CollisionEvent {
   double t_s = 0.0;
-  Vec2 from = Vec2::Zero();
-  Vec2 to = Vec2::Zero();
+  Vec2 from = Vec2::Zero();  ///< Where the robot stood.
+  Vec2 to = Vec2::Zero();    ///< Where the refused step would have taken it.
+  std::string reason;        ///< The ground truth's reason (world::BodyCheck).
 };
 
 /// The outcome of a run.

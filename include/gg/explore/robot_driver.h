@@ -2,12 +2,13 @@
 #define GG_EXPLORE_ROBOT_DRIVER_H_
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "gg/common/types.h"
 #include "gg/explore/explore_config.h"
-#include "gg/world/dense_grid.h"
-#include "gg/world/reachability.h"
+#include "gg/world/body_check.h"
+#include "gg/world/ground_truth.h"
 
 namespace gg::explore {
 
@@ -29,18 +30,18 @@ enum class StepResult {
 /// Drives the simulated ground robot along a polyline of waypoints with a speed limit and a
 /// turn-rate limit: it turns in place while the heading error exceeds turn_in_place_deg, and
 /// otherwise drives at top speed (scaled by the cosine of the error) while steering toward the
-/// waypoint, so it stays close to the straight edges the planner checked.
+/// waypoint. With the default turn_in_place_deg = 0 it turns onto each edge exactly and drives
+/// it straight, landing on every waypoint: the polyline the planner checked, not an arc near it.
 ///
-/// Every step is checked against the ground truth with the robot's body: the new position must
-/// lie in a column the floor analysis found standable and reachable (its whole footprint on
-/// ground within the step and slope limits, no solid ground-truth cell overlapping the body;
-/// see world::analyzeFloor), with a ground height within the step limit of the current one. A
-/// step that fails is not taken and is reported as kBlocked (the loop counts it as a collision).
+/// Every step is checked against the ground truth with the robot's body at its exact new
+/// position (world::BodyCheck: the footprint on ground within the step and slope limits of the
+/// current ground, no drop, no solid ground-truth cell overlapping the body). A step that fails
+/// is not taken and is reported as kBlocked (the loop counts it as a collision).
 class RobotDriver {
  public:
-  /// Keeps references to the floor analysis and the ground truth's grid; both must outlive it.
-  RobotDriver(const world::FloorAnalysis& floor, const world::DenseGrid& grid,
-              const map::RobotConfig& robot, const LoopConfig& loop);
+  /// Keeps a reference to the ground truth, which must outlive it.
+  RobotDriver(const world::GroundTruth& truth, const map::RobotConfig& robot,
+              const LoopConfig& loop);
 
   /// Replaces the waypoints (sensor positions; the robot steers by their x and y).
   void setPath(const std::vector<Vec3>& waypoints);
@@ -60,18 +61,24 @@ class RobotDriver {
   /// One control step of `dt` seconds from `pose` (updated in place). `distance` grows by the
   /// distance driven.
   StepResult step(RobotPose& pose, double dt, double* distance);
+  /// Where the last kBlocked step would have taken the robot, and the ground truth's reason.
+  const Vec2& refusedAt() const { return refused_at_; }
+  const std::string& refusalReason() const { return refusal_reason_; }
   /// Turns in place by at most the turn-rate limit toward `target_yaw` (start-up turn).
   void turn(RobotPose& pose, double dt, double target_yaw) const;
 
-  /// The ground-truth ground of the reachable column at (x, y), or NaN when it is not
-  /// reachable floor (outside the world, not standable, or not connected to the start).
-  double reachableGround(double x, double y) const;
+  /// The ground-truth ground of the robot standing exactly at (x, y), its ground searched near
+  /// `ref_ground` (world::BodyCheck), or NaN when it cannot stand there.
+  double standableGround(double x, double y, double ref_ground) const {
+    return body_.groundAt(x, y, ref_ground);
+  }
 
  private:
-  const world::FloorAnalysis& floor_;
-  const world::DenseGrid& grid_;
   map::RobotConfig robot_;
   LoopConfig loop_;
+  world::BodyCheck body_;
+  Vec2 refused_at_ = Vec2::Zero();
+  std::string refusal_reason_;
   std::vector<Vec3> path_;
   std::size_t next_ = 0;
 };
