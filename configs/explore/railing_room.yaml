@@ -68,6 +68,7 @@ loop:
   replan_period_s: 2.0
   no_gain_windows: 2
   clean_radius_m: 3.0
+  link_radius_m: 2.0
   max_iterations: 3000
   max_sim_time_s: 3600.0
   stall_time_s: 300.0

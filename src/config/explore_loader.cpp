@@ -76,6 +76,7 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.candidate_refresh_m = m.number("candidate_refresh_m", l.candidate_refresh_m);
   l.frontier_lattice_m = m.number("frontier_lattice_m", l.frontier_lattice_m);
   l.frontier_reach_m = m.number("frontier_reach_m", l.frontier_reach_m);
+  l.link_radius_m = m.number("link_radius_m", l.link_radius_m);
   l.merge_distance_m = m.number("merge_distance_m", l.merge_distance_m);
   l.coverage_period_s = m.number("coverage_period_s", l.coverage_period_s);
   l.startup_turn = m.boolean("startup_turn", l.startup_turn);

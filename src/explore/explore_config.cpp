@@ -21,6 +21,7 @@ void LoopConfig::validate() const {
   c.nonNegative("candidate_refresh_m", candidate_refresh_m);
   c.inRange("frontier_lattice_m", frontier_lattice_m, 0.05, 10.0);
   c.positive("frontier_reach_m", frontier_reach_m);
+  c.nonNegative("link_radius_m", link_radius_m);
   c.inRange("merge_distance_m", merge_distance_m, 0.0, 1.0);
   c.positive("coverage_period_s", coverage_period_s);
   c.require(max_iterations >= 1, "max_iterations must be >= 1");

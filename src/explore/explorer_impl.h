@@ -1,6 +1,7 @@
 #ifndef GG_SRC_EXPLORE_EXPLORER_IMPL_H_
 #define GG_SRC_EXPLORE_EXPLORER_IMPL_H_
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -48,6 +49,9 @@ struct Explorer::Impl {
   std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from,
                                                                            double min_distance);
   void snapshot(const IterationRecord& rec);
+  // Joins the merged local graph's root to nearby global nodes of other graphs
+  // (LoopConfig::link_radius_m); `ids` are the local graph's global indices.
+  void linkRoot(const std::vector<int>& ids);
   // Removes the edges of a global path that the robot's map now shows blocked.
   void dropBlockedEdges(const std::vector<int>& path);
   // What a global drive's ending teaches: blocked edges go, targets that cannot be reached or
@@ -90,6 +94,7 @@ struct Explorer::Impl {
   // Relocation attempts that ended short of or at each target (x, y in whole metres).
   std::map<std::pair<long long, long long>, int> target_attempts;
   std::vector<double> gain_scratch[2];
+  std::vector<std::uint8_t> in_local_graph;  // linkRoot's scratch, one flag per global node
   /// Ground-truth obstacle voxels the robot has touched: written into its map again after every
   /// scan, since the misses of later scans would otherwise clear a thin rail's voxel again.
   std::vector<Vec3> contacts;

@@ -45,6 +45,7 @@ void Explorer::Impl::localIteration(IterationRecord& rec) {
   if (!tree.nodes.empty()) {
     const std::vector<int> ids = graph.merge(tree);
     root_node = ids[tree.root];
+    linkRoot(ids);
     if (ranked) graph.refreshCandidates(tree, ids, ranking.volumetric_gain, rec.iteration);
   }
   if (want_problem && !tree.nodes.empty()) {
@@ -106,6 +107,33 @@ void Explorer::Impl::snapshot(const IterationRecord& rec) {
   hooks->snapshot(view);
 }
 
+void Explorer::Impl::linkRoot(const std::vector<int>& ids) {
+  if (config.loop.link_radius_m <= 0.0 || root_node < 0) return;
+  in_local_graph.assign(graph.nodes().size(), 0);
+  for (int id : ids) in_local_graph[id] = 1;
+  const Vec3 root = graph.nodes()[root_node];
+  const double max2 = config.loop.link_radius_m * config.loop.link_radius_m;
+  const double max_dz = config.robot.max_step + 0.5 * map->resolution();
+  std::vector<std::pair<double, int>> near;
+  for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
+    if (in_local_graph[i]) continue;
+    const Vec3& n = graph.nodes()[i];
+    const double d2 = (n.head<2>() - root.head<2>()).squaredNorm();
+    if (d2 <= max2 && std::abs(n.z() - root.z()) <= max_dz)
+      near.emplace_back(d2, static_cast<int>(i));
+  }
+  std::sort(near.begin(), near.end());
+  map->updateInner();  // FCL prunes its descent on inner nodes
+  int linked = 0;
+  for (const auto& [d2, i] : near) {
+    if (linked == 3) break;
+    const map::MotionResult m = classifier->classifyMotion(root, graph.nodes()[i], pose.yaw);
+    if (m.state != map::StateClass::kFree) continue;
+    graph.link(root_node, i);
+    ++linked;
+  }
+}
+
 std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(
     int from, double min_distance) {
   // The frontier cluster nearest along the global graph, in two passes. The first takes DSVP's
@@ -113,8 +141,9 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
   // in a wall or floor), reached at the global-graph node x/y-closest to the cluster's frontier
   // nearest the robot (same storey) that sees it, so that a frontier behind a wall does not
   // count. The second takes any cluster at that frontier's x/y-closest node, as a frontier
-  // behind a door may be seen by no node yet. A cluster whose node the robot stands at or
-  // cannot reach is given up; one within min_distance (beyond the clean radius) is skipped.
+  // behind a door may be seen by no node yet. A cluster without a node, or whose node the robot
+  // stands at, is given up; one whose node it cannot reach on the graph, or within
+  // min_distance (beyond the clean radius), is skipped.
   // Nearest first, not DSVP's newest first: the newest frontiers lie where the robot has just
   // been, often pockets it cannot see into, and chasing them one by one left whole corridors
   // unexplored when the run stalled (default world, seeds 2 and 5).
@@ -143,10 +172,12 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
                  : graph.nearestWithin(f, config.loop.frontier_reach_m, max_dz);
       if (strict && node < 0) continue;  // left to the second pass
       const double d = node >= 0 ? (graph.nodes()[node].head<2>() - robot).norm() : 0.0;
-      if (node < 0 || d <= config.loop.clean_radius_m || !std::isfinite(cost[node])) {
+      if (node < 0 || d <= config.loop.clean_radius_m) {
         give_up.push_back(f.head<2>());
         continue;
       }
+      // Unreachable now is not given up: the graph may reach it after the next windows.
+      if (!std::isfinite(cost[node])) continue;
       if (d <= min_distance) continue;
       if (best_node < 0 || cost[node] < cost[best_node]) {
         best_node = node;

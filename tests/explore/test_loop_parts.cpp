@@ -167,6 +167,19 @@ TEST(GlobalGraph, MergesRepeatedNodesAndKeepsEdgesOnce) {
   EXPECT_EQ(g.nearestWithin(p + Vec3(0, 0, 1.0), 5.0, 0.5, [](int) { return true; }), -1);
 }
 
+TEST(GlobalGraph, ALinkJoinsAnIslandToTheGraph) {
+  GlobalGraph g(0.05, 1.0);
+  g.merge(chain({Vec3(0, 0, 0.75), Vec3(1, 0, 0.75)}));
+  // A window without seeds: its nodes coincide with none of the graph's, so it is an island.
+  const std::vector<int> island = g.merge(chain({Vec3(1.5, 0.2, 0.75), Vec3(2.5, 0.2, 0.75)}));
+  EXPECT_FALSE(std::isfinite(g.distancesFrom(island[0])[0]));
+  g.link(island[0], 1);
+  g.link(island[0], 1);  // once
+  g.link(1, 1);          // no loop
+  EXPECT_EQ(g.edgeCount(), 3u);
+  EXPECT_NEAR(g.distancesFrom(island[1])[0], 1.0 + std::hypot(0.5, 0.2) + 1.0, 1e-12);
+}
+
 TEST(GlobalGraph, CandidatesAreRefreshedByNewGraphsAndTakenMostRecentFirst) {
   GlobalGraph g(0.05, 1.0);
   const ExplorationTree a =

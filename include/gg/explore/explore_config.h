@@ -68,6 +68,13 @@ struct LoopConfig {
   double candidate_refresh_m = 1.0;
   /// Local graph nodes closer than this (3-D) to a global node are merged into it.
   double merge_distance_m = 0.05;
+  /// After each merge the local graph's root (the robot) is joined to up to three global nodes
+  /// of other graphs within this x/y distance whose straight motion from it is free in the map
+  /// (DSVP joins its local graph to the global one the same way). A local graph joins the
+  /// global graph only where its nodes coincide with global ones (its seeds); a window without
+  /// seeds, after a drive that ends short of its last waypoint, is an island, and from an
+  /// island every frontier looks unreachable. 0 disables it.
+  double link_radius_m = 2.0;
   /// Simulated time between two coverage samples (coverage.csv, stall detection).
   double coverage_period_s = 1.0;
   /// A full turn in place at start-up, scanning (DSVP's robots start with a short move).

@@ -41,6 +41,8 @@ class GlobalGraph {
   /// (one entry per local node; `global_ids` from merge()).
   void refreshCandidates(const ExplorationTree& tree, const std::vector<int>& global_ids,
                          const std::vector<double>& volumetric_gain, int iteration);
+  /// Adds the edge a-b (validated by the caller); nothing when it exists or a == b.
+  void link(int a, int b) { addEdge(a, b); }
   /// Removes the edge a-b (found invalid in the current map); returns whether it existed.
   bool removeEdge(int a, int b);
   /// Drops every candidate within `radius` (x/y) of `p`; returns how many.
