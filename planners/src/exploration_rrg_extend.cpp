@@ -276,6 +276,12 @@ void ExplorationRRG::reuseSeeds() {
     probe.position = p;
     std::vector<Node*> nbrs;
     nn_->nearestR(&probe, radius, nbrs);
+    // A seed where a node already stands (the robot stopped on a node of the previous graph,
+    // which is now the root) would be a second node there, joined by a zero-length edge.
+    if (std::any_of(nbrs.begin(), nbrs.end(),
+                    [&p](const Node* m) { return (m->position - p).norm() < 1e-9; })) {
+      continue;
+    }
     for (Node* m : nbrs) {
       Vec3 reached = p;
       bool ok = false;

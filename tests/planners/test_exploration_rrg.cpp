@@ -207,6 +207,17 @@ TEST_F(ExplorationTest, ReuseKeepsExactlyTheInWindowNodes) {
   EXPECT_TRUE(second->getExplorationTree().nodes.empty());
 }
 
+TEST_F(ExplorationTest, ASeedWhereANodeStandsIsNotInsertedAgain) {
+  // The robot stopped on a node of the previous graph: that seed is the new root's position.
+  const Vec3 root(-2.0, -2.0, 0.75);
+  auto planner = makePlanner(3.0, root);
+  planner->setSeedNodes({root, Vec3(-1.5, -2.0, 0.75), Vec3(-1.5, -2.0, 0.75)});
+  planner->solve(ob::plannerAlwaysTerminatingCondition());
+  const ExplorationTree& tree = planner->getExplorationTree();
+  ASSERT_EQ(tree.nodes.size(), 2u);  // the root and one copy of the other seed
+  EXPECT_TRUE(tree.nodes[1].position.isApprox(Vec3(-1.5, -2.0, 0.75), 1e-9));
+}
+
 TEST_F(ExplorationTest, StartInCollisionIsInvalidStart) {
   auto planner = makePlanner(15.0, Vec3(2.9, 0.0, 0.75));
   EXPECT_EQ(planner->solve(0.5), ob::PlannerStatus::INVALID_START);
