@@ -84,8 +84,8 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   map = std::make_unique<map::OccupancyMap>(config.map,
                                             map::chooseFrameOrigin(truth.bounds(), config.map));
   const double motion_step = 0.5 * map->resolution();
-  classifier = std::make_shared<map::StateClassifier>(
-      *map, planningRobot(config.robot, motion_step, config.loop.planning_margin_m));
+  planning_robot = planningRobot(config.robot, motion_step, config.loop.planning_margin_m);
+  classifier = std::make_shared<map::StateClassifier>(*map, planning_robot);
   classifier->setMotionStep(motion_step);
   lidar = std::make_unique<sensor::SimulatedLidar>(truth.grid(),
                                                    sensor::lidarConfigFor(truth, config.sensor));
@@ -138,7 +138,11 @@ bool Explorer::Impl::sense(bool force) {
   }
   // The robot's wheels and body tell it about the floor it stands on at every step (after the
   // scan, which must not overwrite what the robot touches).
-  map::insertRobotFootprint(*map, config.robot, sensor, /*update_inner=*/false);
+  // With the planner's body, so that the cells written are those the classifier examines for
+  // the robot's own pose (insertRobotFootprint's contract): with the true body the start of
+  // geb079 was invalid for the planner, its grown footprint meeting a ring of voxels whose
+  // sensor-height slab no beam had reached.
+  map::insertRobotFootprint(*map, planning_robot, sensor, /*update_inner=*/false);
   coverage->markDrivenOver(sensor);
   if (t >= next_coverage_t - 1e-9) {
     sampleCoverage();

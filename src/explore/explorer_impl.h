@@ -65,6 +65,7 @@ struct Explorer::Impl {
   ExploreConfig config;
   world::FloorAnalysis floor;
   std::unique_ptr<map::OccupancyMap> map;
+  map::RobotConfig planning_robot;  // planningRobot(): the body the classifier checks
   std::shared_ptr<map::StateClassifier> classifier;
   std::unique_ptr<sensor::SimulatedLidar> lidar;
   sensor::Scan scan;
