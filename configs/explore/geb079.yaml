@@ -13,5 +13,11 @@ gain:
     # (default world, seed 2: 3.9 % observed after 400 s with it, 33.3 % without). The official
     # Graph Gain code comments the term out as well. The library default stays DSVP's 0.1.
     density_coeff: 0.0
+map:
+  # 0.15 m voxels, not DSVP's 0.3 m: the corridor's doorway near x = 11 m leaves 0.6 m between
+  # the occupied 0.3 m voxels, the robot's diameter, so the planner could not pass it and both
+  # gains ended with no candidate at 69.7 % observed; at 0.15 m both reach 100 % (seed 1).
+  resolution: 0.15
+  keep_occupied: true
 loop:
   max_sim_time_s: 3600.0
