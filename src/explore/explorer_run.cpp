@@ -112,26 +112,17 @@ void Explorer::Impl::linkRoot(const std::vector<int>& ids) {
   in_local_graph.assign(graph.nodes().size(), 0);
   for (int id : ids) in_local_graph[id] = 1;
   const Vec3 root = graph.nodes()[root_node];
-  const double max2 = config.loop.link_radius_m * config.loop.link_radius_m;
-  const double max_dz = config.robot.max_step + 0.5 * map->resolution();
-  std::vector<std::pair<double, int>> near;
-  for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
-    if (in_local_graph[i]) continue;
-    const Vec3& n = graph.nodes()[i];
-    const double d2 = (n.head<2>() - root.head<2>()).squaredNorm();
-    if (d2 <= max2 && std::abs(n.z() - root.z()) <= max_dz)
-      near.emplace_back(d2, static_cast<int>(i));
-  }
-  std::sort(near.begin(), near.end());
   map->updateInner();  // FCL prunes its descent on inner nodes
+  // Nearest first: the search stops once the third link is made.
   int linked = 0;
-  for (const auto& [d2, i] : near) {
-    if (linked == 3) break;
-    const map::MotionResult m = classifier->classifyMotion(root, graph.nodes()[i], pose.yaw);
-    if (m.state != map::StateClass::kFree) continue;
-    graph.link(root_node, i);
-    ++linked;
-  }
+  graph.nearestWithin(
+      root, config.loop.link_radius_m, config.robot.max_step + 0.5 * map->resolution(), [&](int i) {
+        if (in_local_graph[i]) return false;
+        const map::MotionResult m = classifier->classifyMotion(root, graph.nodes()[i], pose.yaw);
+        if (m.state != map::StateClass::kFree) return false;
+        graph.link(root_node, i);
+        return ++linked == 3;
+      });
 }
 
 std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(

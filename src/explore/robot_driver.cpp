@@ -18,7 +18,7 @@ double wrapAngle(double a) {
 
 RobotDriver::RobotDriver(const world::GroundTruth& truth, const map::RobotConfig& robot,
                          const LoopConfig& loop)
-    : robot_(robot), loop_(loop), body_(truth.grid(), robot, truth.unknownCells()) {}
+    : loop_(loop), body_(truth.grid(), robot, truth.unknownCells()) {}
 
 void RobotDriver::setPath(const std::vector<Vec3>& waypoints) {
   path_ = waypoints;

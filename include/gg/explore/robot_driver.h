@@ -74,7 +74,6 @@ class RobotDriver {
   }
 
  private:
-  map::RobotConfig robot_;
   LoopConfig loop_;
   world::BodyCheck body_;
   Vec2 refused_at_ = Vec2::Zero();
