@@ -16,7 +16,8 @@ function(gg_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classifier.cpp DEPS gg::map gg::config gg::sensor)
+gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classifier.cpp
+            map/test_terrain_evidence.cpp DEPS gg::map gg::config gg::sensor)
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
                                  world/test_railing_alcove.cpp
             DEPS gg::world gg::config gg::sensor gg_octomap)

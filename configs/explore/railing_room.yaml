@@ -28,6 +28,12 @@ map:                # DSVP's indoor OctoMap
   # Misses never clear an occupied voxel (the library default is OctoMap's rule, false): the
   # rays between a railing's rails would clear the voxel the rails occupy a fifth of.
   keep_occupied: true
+  # Terrain evidence from the exact rays at 0.1 m cells (0: none, the library default): a ray
+  # that passed below the floor within drop_clearance of the footprint makes the state a drop
+  # (a pit's rim inside a 0.3 m voxel), and the exact heights under a footprint the voxels show
+  # uneven must keep within the step limit (a 0.4 m platform on a floor at 0.17 m).
+  terrain_resolution: 0.1
+  drop_clearance: 0.3
 planner:            # ExplorationRRG (declareParam names); the window follows gain
   min_extension: 0.8
   max_extension: 1.0

@@ -58,6 +58,8 @@ void readMap(YamlMap& m, map::MapConfig& c) {
   c.occupancy_threshold = m.number("occupancy_threshold", c.occupancy_threshold);
   c.max_range = m.number("max_range", c.max_range);
   c.keep_occupied = m.boolean("keep_occupied", c.keep_occupied);
+  c.terrain_resolution = m.number("terrain_resolution", c.terrain_resolution);
+  c.drop_clearance = m.number("drop_clearance", c.drop_clearance);
 }
 
 void readLoop(YamlMap& m, explore::LoopConfig& l) {

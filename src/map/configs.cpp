@@ -16,6 +16,8 @@ void MapConfig::validate() const {
   c.inRange("clamp_max", clamp_max, 0.0, 1.0);
   c.inRange("occupancy_threshold", occupancy_threshold, 0.0, 1.0);
   c.positive("max_range", max_range);
+  c.nonNegative("terrain_resolution", terrain_resolution);
+  c.nonNegative("drop_clearance", drop_clearance);
   c.require(prob_hit > 0.5 && prob_miss < 0.5, "prob_hit must be > 0.5 and prob_miss < 0.5");
   c.require(clamp_min < occupancy_threshold && occupancy_threshold < clamp_max,
             "clamp_min < occupancy_threshold < clamp_max must hold");
@@ -26,7 +28,8 @@ bool MapConfig::operator==(const MapConfig& o) const {
   return resolution == o.resolution && prob_hit == o.prob_hit && prob_miss == o.prob_miss &&
          clamp_min == o.clamp_min && clamp_max == o.clamp_max &&
          occupancy_threshold == o.occupancy_threshold && max_range == o.max_range &&
-         keep_occupied == o.keep_occupied;
+         keep_occupied == o.keep_occupied && terrain_resolution == o.terrain_resolution &&
+         drop_clearance == o.drop_clearance;
 }
 
 double RobotConfig::footprintRadius() const {

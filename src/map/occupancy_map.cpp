@@ -67,6 +67,10 @@ OccupancyMap::OccupancyMap(const MapConfig& config, const Vec3& frame_origin) : 
   integrator_ = std::make_shared<detail::ScanIntegrator>();
   inner_ = std::make_shared<detail::InnerUpdater>();
   changes_ = std::make_shared<detail::ChangeTiles>();
+  terrain_changes_ = std::make_shared<detail::ChangeTiles>();
+  if (config_.terrain_resolution > 0.0) {
+    terrain_ = std::make_shared<TerrainEvidence>(config_.terrain_resolution);
+  }
 }
 
 void OccupancyMap::invalidateCache() {
@@ -195,8 +199,31 @@ void OccupancyMap::insertScan(const std::vector<Vec3>& points, const Vec3& origi
                    clampedKey(box_lo.y() - res, res), clampedKey(box_hi.y() + res, res),
                    revision_ + 1);
   }
+  if (terrain_) insertTerrain(points, lo);
   if (update_inner) updateInner();
   ++revision_;
+}
+
+void OccupancyMap::insertTerrain(const std::vector<Vec3>& points, const Vec3& origin_local) {
+  // The rays as the octree takes them: a point beyond max_range is a miss at max_range. Every
+  // change counts for lastChange(): the classifier's verdict may flip on a millimetre (a pass
+  // crossing the evidence depth), and a remembered motion must not outlive it.
+  constexpr double kChangeTolerance = 0.0;
+  terrain_changed_.clear();
+  for (const Vec3& w : points) {
+    const Vec3 p = toLocal(w);
+    const Vec3 d = p - origin_local;
+    const double len = d.norm();
+    const bool hit = len <= config_.max_range;
+    const Vec3 end = hit ? p : Vec3(origin_local + d * (config_.max_range / len));
+    terrain_->insertRay(origin_local, end, hit, kChangeTolerance, terrain_changed_);
+  }
+  const double res = config_.resolution;
+  for (const TerrainEvidence::Index& i : terrain_changed_) {
+    const unsigned kx = clampedKey(terrain_->centre(i.x), res);
+    const unsigned ky = clampedKey(terrain_->centre(i.y), res);
+    terrain_changes_->mark(kx, kx, ky, ky, revision_ + 1);
+  }
 }
 
 void OccupancyMap::insertKeepingOccupied(const octomap::Pointcloud& cloud,
@@ -251,8 +278,9 @@ void OccupancyMap::changedTiles(std::uint64_t since, std::vector<std::uint32_t>&
 std::uint64_t OccupancyMap::lastChange(const Vec2& lo, const Vec2& hi) const {
   const double res = config_.resolution;
   const Vec3 a = toLocal(Vec3(lo.x(), lo.y(), 0.0)), b = toLocal(Vec3(hi.x(), hi.y(), 0.0));
-  return changes_->latest(clampedKey(a.x(), res), clampedKey(b.x(), res), clampedKey(a.y(), res),
-                          clampedKey(b.y(), res));
+  const unsigned x0 = clampedKey(a.x(), res), x1 = clampedKey(b.x(), res);
+  const unsigned y0 = clampedKey(a.y(), res), y1 = clampedKey(b.y(), res);
+  return std::max(changes_->latest(x0, x1, y0, y1), terrain_changes_->latest(x0, x1, y0, y1));
 }
 
 CellState OccupancyMap::cellState(const Vec3& w) const {

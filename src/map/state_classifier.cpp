@@ -3,106 +3,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 
 #include "cell_memo.h"
+#include "drop_evidence.h"
 #include "footprint_cells.h"
 #include "motion_memory.h"
 
 #include "gg/common/config_checks.h"
 
 namespace gg::map {
-
-const char* toString(StateClass c) {
-  switch (c) {
-    case StateClass::kFree:
-      return "free";
-    case StateClass::kOccupied:
-      return "occupied";
-    case StateClass::kUnknown:
-      return "unknown";
-    case StateClass::kOutsideWindow:
-      return "outside_window";
-  }
-  return "invalid";
-}
-
-const char* toString(StateReason r) {
-  switch (r) {
-    case StateReason::kNone:
-      return "none";
-    case StateReason::kOutsideWindow:
-      return "outside_window";
-    case StateReason::kNotAddressable:
-      return "not_addressable";
-    case StateReason::kDrop:
-      return "drop";
-    case StateReason::kStep:
-      return "step";
-    case StateReason::kRoughTerrain:
-      return "rough_terrain";
-    case StateReason::kBodyCollision:
-      return "body_collision";
-    case StateReason::kFloorUnobserved:
-      return "floor_unobserved";
-    case StateReason::kSlabUnobserved:
-      return "slab_unobserved";
-  }
-  return "invalid";
-}
-
-std::string describe(const StateResult& r, const RobotConfig& robot) {
-  char buf[256];
-  const char* state = toString(r.state);
-  switch (r.reason) {
-    case StateReason::kNone:
-      std::snprintf(buf, sizeof buf, "%s", state);
-      break;
-    case StateReason::kOutsideWindow:
-      std::snprintf(buf, sizeof buf, "outside the planning window");
-      break;
-    case StateReason::kNotAddressable:
-      std::snprintf(buf, sizeof buf, "%s: not finite or outside the map's addressable range",
-                    state);
-      break;
-    case StateReason::kDrop:
-      std::snprintf(buf, sizeof buf,
-                    "%s: untraversable drop (a footprint column is observed free more than "
-                    "%.2f m below the ground)",
-                    state, robot.max_step);
-      break;
-    case StateReason::kStep:
-      std::snprintf(buf, sizeof buf,
-                    "%s: untraversable step of %.2f m (limit %.2f m) from the reference ground",
-                    state, r.step_m, robot.max_step);
-      break;
-    case StateReason::kRoughTerrain:
-      std::snprintf(buf, sizeof buf,
-                    "%s: untraversable terrain: ground heights under the footprint spread by "
-                    "%.2f m, a slope of %.1f deg (limits %.2f m, %.1f deg)",
-                    state, r.step_m, r.slope_deg, robot.max_step, robot.max_slope_deg);
-      break;
-    case StateReason::kBodyCollision:
-      std::snprintf(buf, sizeof buf,
-                    "%s: body collision with a known obstacle (body centre at (%.2f, %.2f, %.2f))",
-                    state, r.body_center.x(), r.body_center.y(), r.body_center.z());
-      break;
-    case StateReason::kFloorUnobserved:
-      std::snprintf(buf, sizeof buf,
-                    "%s: unobserved: the floor under the footprint is not observed (fewer than "
-                    "%.0f %% of its columns)",
-                    state, 100.0 * robot.min_floor_support);
-      break;
-    case StateReason::kSlabUnobserved:
-      std::snprintf(buf, sizeof buf,
-                    "%s: unobserved: unknown cells in the +-%.2f m slab around the sensor at z = "
-                    "%.2f",
-                    state, robot.observed_half_height, r.position.z());
-      break;
-  }
-  return buf;
-}
-
 namespace {
 
 std::uint64_t nextClassifierId() {
@@ -178,6 +87,23 @@ CellState StateClassifier::cell(const octomap::OcTreeKey& key) const {
 }
 
 StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double ref) const {
+  const Terrain t = voxelTerrain(x, y, ref);
+  const TerrainEvidence* evidence = map_.terrain();
+  if (t.state == StateClass::kOccupied || evidence == nullptr) return t;
+  // The voxels show floor (or no verdict); the rays' exact heights may still prove a drop within
+  // the clearance of the footprint, which a voxel straddling the rim hides, or, where the voxels
+  // show columns of different heights, a spread beyond the step limit that the half-voxel
+  // tolerance lets through (a 0.4 m platform on a floor at 0.17 m is a 0.3 m voxel step).
+  const bool uneven = t.spread > 1e-9 || std::abs(t.ground_z - ref) > 1e-9;
+  const detail::EvidenceVerdict v = detail::evidenceVerdict(
+      *evidence, x, y, robot_, map_.config().drop_clearance, t.ground_z, map_.resolution(), uneven);
+  if (v.reason != StateReason::kNone) {
+    return {StateClass::kOccupied, t.ground_z, v.reason, v.spread};
+  }
+  return t;
+}
+
+StateClassifier::Terrain StateClassifier::voxelTerrain(double x, double y, double ref) const {
   const octomap::OcTree& tree = *map_.octree();
   const double half = 0.5 * map_.resolution();
   const double reach = robot_.max_step + tolerance_;
@@ -214,7 +140,8 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
   const int needed = std::max(1, static_cast<int>(std::ceil(robot_.min_floor_support * columns)));
   if (grounded < needed) {
     if (robot_.unobserved_floor == RobotConfig::UnobservedFloor::kFrontier) {
-      return {StateClass::kUnknown, grounded > 0 ? hi : ref, StateReason::kFloorUnobserved, 0.0};
+      return {StateClass::kUnknown, grounded > 0 ? hi : ref, StateReason::kFloorUnobserved, 0.0,
+              grounded > 0 ? hi - lo : 0.0};
     }
     // DSVP-style optimism: unobserved floor is level with the observed part, or the reference.
     if (grounded == 0) return {StateClass::kFree, ref, StateReason::kNone, 0.0};
@@ -223,7 +150,7 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
     return {StateClass::kOccupied, hi, StateReason::kRoughTerrain, hi - lo};
   }
   if (std::abs(hi - ref) > reach) return {StateClass::kOccupied, hi, StateReason::kStep, hi - ref};
-  return {StateClass::kFree, hi, StateReason::kNone, 0.0};
+  return {StateClass::kFree, hi, StateReason::kNone, 0.0, hi - lo};
 }
 
 bool StateClassifier::bodyNearOccupied(double x, double y, double ground_z) const {
@@ -344,8 +271,13 @@ MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, d
   const auto it = memory.motions.find(key);
   if (it != memory.motions.end()) {
     // Every voxel a sample reads lies in a column meeting its footprint disc, within the
-    // footprint radius (plus a voxel) of the segment.
-    const double m = robot_.footprintRadius() + map_.resolution();
+    // footprint radius (plus a voxel) of the segment; the terrain evidence it reads lies within
+    // the drop clearance (plus a cell) beyond the footprint.
+    double reach = map_.resolution();
+    if (map_.terrain() != nullptr) {
+      reach = std::max(reach, map_.config().drop_clearance + map_.terrain()->resolution());
+    }
+    const double m = robot_.footprintRadius() + reach;
     const Vec2 lo = from.head<2>().cwiseMin(to.head<2>()).array() - m;
     const Vec2 hi = from.head<2>().cwiseMax(to.head<2>()).array() + m;
     if (map_.lastChange(lo, hi) <= it->second.second) return it->second.first;

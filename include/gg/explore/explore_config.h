@@ -101,10 +101,12 @@ inline map::RobotConfig assumeLevelRobot() {
   return r;
 }
 
-/// MapConfig's defaults with MapConfig::keep_occupied.
-inline map::MapConfig keepOccupiedMap() {
+/// MapConfig's defaults with MapConfig::keep_occupied and 0.1 m terrain evidence
+/// (MapConfig::terrain_resolution), which finds the drops at a pit's rim that the voxels hide.
+inline map::MapConfig explorationMap() {
   map::MapConfig m;
   m.keep_occupied = true;
+  m.terrain_resolution = 0.1;
   return m;
 }
 
@@ -119,7 +121,7 @@ struct ExploreConfig {
   /// the default world's railing hall were cleared by the rays passing between them, and the
   /// robot drove into the railing and stayed trapped behind it (default world, seed 4: 3
   /// collisions and 18.7 % observed; 0 and 58.6 % with the rule).
-  map::MapConfig map = keepOccupiedMap();
+  map::MapConfig map = explorationMap();
   /// ExplorationRRG's parameters (declareParam names); the window follows the gain's.
   std::map<std::string, std::string> planner_params;
   gain::GainConfig gain;

@@ -11,6 +11,7 @@
 #include "gg/common/cell_state.h"
 #include "gg/common/types.h"
 #include "gg/map/map_config.h"
+#include "gg/map/terrain_evidence.h"
 
 namespace gg::map {
 
@@ -147,12 +148,18 @@ class OccupancyMap {
   /// changes forgetRevision().
   void changedTiles(std::uint64_t since, std::vector<std::uint32_t>& out) const;
   /// The last revision at which a voxel in a tile meeting the world x/y box [lo, hi] changed
-  /// state (as for changedTiles()); 0 when none did since construction.
+  /// state (as for changedTiles()), or the terrain evidence of a cell there changed; 0 when none
+  /// did since construction.
   std::uint64_t lastChange(const Vec2& lo, const Vec2& hi) const;
+  /// The evidence insertScan() records from the exact rays (MapConfig::terrain_resolution), in
+  /// the map frame; null when the config records none (a map read from a file starts empty).
+  const TerrainEvidence* terrain() const { return terrain_.get(); }
 
  private:
   // The reference insertion with MapConfig::keep_occupied (cloud and origin in the map frame).
   void insertKeepingOccupied(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
+  // Records the scan's rays in terrain_ (origin in the map frame) and stamps what changed.
+  void insertTerrain(const std::vector<Vec3>& points, const Vec3& origin_local);
 
   MapConfig config_;
   Vec3 origin_ = Vec3::Zero();
@@ -164,6 +171,10 @@ class OccupancyMap {
   std::shared_ptr<detail::InnerUpdater> inner_;
   // The revision at which each x/y tile was last written, shared by copies as the tree is.
   std::shared_ptr<detail::ChangeTiles> changes_;
+  // The terrain evidence and the tiles (as changes_) where it changed, shared by copies.
+  std::shared_ptr<TerrainEvidence> terrain_;
+  std::shared_ptr<detail::ChangeTiles> terrain_changes_;
+  std::vector<TerrainEvidence::Index> terrain_changed_;  // reused by insertScan
   bool fast_insert_ = true;
   std::uint64_t revision_ = 0;
   std::uint64_t forget_revision_ = 0;

@@ -25,12 +25,16 @@ const char* toString(StateClass c);
 
 /// Which rule decided a state that is not free (kNone for a free state).
 enum class StateReason : std::uint8_t {
-  kNone,             ///< Free.
-  kOutsideWindow,    ///< Outside the planning window.
-  kNotAddressable,   ///< Not finite, or outside the map's addressable range.
-  kDrop,             ///< A footprint column is observed free below the step limit (a ditch).
-  kStep,             ///< The ground is higher or lower than the reference by more than a step.
-  kRoughTerrain,     ///< The footprint's ground heights spread beyond the step or slope limit.
+  kNone,            ///< Free.
+  kOutsideWindow,   ///< Outside the planning window.
+  kNotAddressable,  ///< Not finite, or outside the map's addressable range.
+  /// A footprint column is observed free below the step limit (a ditch), or the terrain evidence
+  /// shows a ray below the floor within the drop clearance (MapConfig::drop_clearance).
+  kDrop,
+  kStep,  ///< The ground is higher or lower than the reference by more than a step.
+  /// The footprint's ground heights (voxel tops, or the terrain evidence's exact returns) spread
+  /// beyond the step or slope limit.
+  kRoughTerrain,
   kBodyCollision,    ///< The body overlaps a known occupied voxel.
   kFloorUnobserved,  ///< Too few footprint columns have observed ground.
   kSlabUnobserved    ///< A voxel of the slab around the sensor over the footprint is unknown.
@@ -78,7 +82,9 @@ struct MotionResult {
 /// Rules, in order: outside the window; terrain (the ground of every map column under the
 /// footprint is searched within +-(max_step + res/2) of the reference ground: a column observed
 /// free all the way down is a drop, a height spread beyond the step or slope limit is a step,
-/// both untraversable = occupied; too few columns with observed ground = unknown); FCL body
+/// both untraversable = occupied; too few columns with observed ground = unknown; with the map's
+/// terrain evidence, a ray below the floor near the footprint or an exact height spread beyond
+/// the limits = occupied, see MapConfig::terrain_resolution); FCL body
 /// collision against known occupied cells = occupied; any unknown cell in the slab of
 /// +-observed_half_height around the sensor over the footprint = unknown; otherwise free.
 /// Occupied takes precedence over unknown. Half a voxel of height tolerance absorbs the map's
@@ -143,9 +149,11 @@ class StateClassifier {
     StateClass state;
     double ground_z;
     StateReason reason;
-    double step;  // kStep: signed step height; kRoughTerrain: spread
+    double step;          // kStep: signed step height; kRoughTerrain: spread
+    double spread = 0.0;  // height spread of the grounded columns (states not occupied)
   };
   Terrain terrainAt(double x, double y, double ref_ground_z) const;
+  Terrain voxelTerrain(double x, double y, double ref_ground_z) const;
   bool slabObserved(double x, double y, double sensor_z) const;
   bool bodyNearOccupied(double x, double y, double ground_z) const;
   CellState cell(const octomap::OcTreeKey& key) const;

@@ -1,0 +1,43 @@
+#ifndef GG_MAP_DROP_EVIDENCE_H_
+#define GG_MAP_DROP_EVIDENCE_H_
+
+#include "gg/map/robot_config.h"
+#include "gg/map/state_classifier.h"
+#include "gg/map/terrain_evidence.h"
+
+namespace gg::map::detail {
+
+/// How far below the floor a ray must pass over a cell to count as evidence that the cell has no
+/// floor there (m), and the height tolerance of the exact spread rule. The simulated LiDAR has no
+/// range noise; this absorbs the float rounding of the rays.
+constexpr double kDropEvidenceDepth = 0.01;
+
+/// What the terrain evidence says of a footprint the voxels accept.
+struct EvidenceVerdict {
+  StateReason reason = StateReason::kNone;  ///< kNone, kDrop or kRoughTerrain.
+  double spread = 0.0;                      ///< kRoughTerrain: the exact height spread (m).
+};
+
+/// The terrain evidence's verdict on the robot standing at (x, y) (map frame) on the map's
+/// quantised ground `ground` (voxel edge `voxel`), with the rules the voxels cannot apply:
+///
+/// - **Drop**: a cell whose centre lies within the footprint radius plus `clearance` was passed
+///   over by a ray more than kDropEvidenceDepth below the footprint's floor and holds no return
+///   within a step below that floor. The floor is the lower quartile of the lowest returns of the
+///   cells within the footprint radius that lie within the voxel search's reach below `ground`
+///   (the exact heights the quantised ground stands for); with fewer than three there is no drop
+///   verdict. Not the highest, because the quantised ground is the highest voxel top under the
+///   footprint, which may be a platform's edge the footprint only touches, and the cells at an
+///   obstacle's foot hold returns on its side; not the lowest, because a rim's cells may hold
+///   returns on the pit's wall below it.
+/// - **Rough terrain** (only when `uneven`: the voxels show columns of different heights or a
+///   step from the reference): the lowest returns of the cells within the footprint radius that
+///   lie within the voxel search's reach below `ground` spread beyond the step or slope limit
+///   (RobotConfig::terrainTooRough with kDropEvidenceDepth as the tolerance).
+EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
+                                const RobotConfig& robot, double clearance, double ground,
+                                double voxel, bool uneven);
+
+}  // namespace gg::map::detail
+
+#endif  // GG_MAP_DROP_EVIDENCE_H_
