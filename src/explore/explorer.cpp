@@ -155,12 +155,36 @@ bool Explorer::Impl::obstacleAhead() {
   const std::vector<Vec3> ahead = driver->lookahead(pose.x, pose.y, config.loop.lookahead_m);
   if (ahead.empty()) return false;
   map->updateInner();  // FCL prunes its descent on inner nodes
+  // The edge the robot is on is checked from its start, as the planner checked it: the same
+  // samples, so on an unchanged map the check agrees with the plan. Checked from the robot's
+  // position it samples other points, which can meet what lies between the planner's samples;
+  // the robot then stopped, replanned the same edge from 0.1 m further, turned, and stopped again
+  // until the watchdog fired (default world, Graph Gain seed 3, beside a planter).
   Vec3 from = sensor;
+  double behind = 0.0;  // the part of the current edge already behind the robot
+  if (const std::optional<Vec3> start = driver->edgeStart()) {
+    // Only while the robot is on that edge: it drives onto every waypoint exactly except the
+    // path's first, which it may skip within the tolerance and then drive a line of its own.
+    const Vec2 a = start->head<2>(), d = ahead.front().head<2>() - a;
+    const Vec2 r = sensor.head<2>() - a;
+    const double length = d.norm();
+    if (length > 1e-9 && std::abs(d.x() * r.y() - d.y() * r.x()) / length < 1e-6) {
+      from = *start;
+      behind = r.dot(d) / (length * length);
+    }
+  }
   for (const Vec3& to : ahead) {
-    const map::MotionResult m = classifier->classifyMotion(from, to, pose.yaw);
+    map::MotionResult m = classifier->classifyMotion(from, to, pose.yaw);
+    if (m.state == map::StateClass::kOccupied && m.fraction <= behind) {
+      // Blocked only behind the robot (the map changed there): what lies ahead is checked from
+      // the robot itself.
+      m = classifier->classifyMotion(sensor, to, pose.yaw);
+      behind = 0.0;
+    }
     // The robot's own pose is not judged: only what lies ahead of it can be avoided.
-    if (m.state == map::StateClass::kOccupied && m.fraction > 0.0) return true;
+    if (m.state == map::StateClass::kOccupied && m.fraction > behind) return true;
     from = to;
+    behind = 0.0;
   }
   return false;
 }

@@ -46,6 +46,24 @@ TEST_F(RobotDriverTest, DrivesAtTopSpeedAndStopsOnTheWaypoint) {
   EXPECT_DOUBLE_EQ(pose.y, 5.0);
 }
 
+TEST_F(RobotDriverTest, TheEdgeBeingDrivenStartsAtThePreviousWaypoint) {
+  // The check ahead re-tests the current edge from its start, as the planner tested it.
+  RobotDriver driver(truth_, robot_, loop_);
+  RobotPose pose{5.0, 5.0, 0.0, 0.0};
+  EXPECT_FALSE(driver.edgeStart());
+  driver.setPath({Vec3(5.0, 5.0, 0.75), Vec3(6.0, 5.0, 0.75), Vec3(6.0, 7.0, 0.75)});
+  EXPECT_FALSE(driver.edgeStart());  // the first waypoint is the robot's own position
+  double distance = 0.0;
+  ASSERT_EQ(driver.step(pose, loop_.control_dt_s, &distance), StepResult::kMoved);
+  ASSERT_EQ(driver.nextIndex(), 1U);
+  ASSERT_TRUE(driver.edgeStart());
+  EXPECT_EQ(*driver.edgeStart(), Vec3(5.0, 5.0, 0.75));
+  while (driver.nextIndex() < 2) driver.step(pose, loop_.control_dt_s, &distance);
+  EXPECT_EQ(*driver.edgeStart(), Vec3(6.0, 5.0, 0.75));
+  driver.clearPath();
+  EXPECT_FALSE(driver.edgeStart());
+}
+
 TEST_F(RobotDriverTest, TurnsInPlaceAtTheTurnRateLimitBeforeDriving) {
   RobotDriver driver(truth_, robot_, loop_);
   RobotPose pose{5.0, 5.0, 0.0, 0.0};

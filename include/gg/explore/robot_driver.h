@@ -2,6 +2,7 @@
 #define GG_EXPLORE_ROBOT_DRIVER_H_
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ class RobotDriver {
   /// The waypoints still ahead, the current one first, until `distance` (x/y) of path from
   /// (x, y) is covered: what the robot checks against its map as it drives.
   std::vector<Vec3> lookahead(double x, double y, double distance) const;
+  /// The waypoint the current edge starts from (the one before the current waypoint), if any.
+  std::optional<Vec3> edgeStart() const {
+    if (next_ == 0 || next_ > path_.size()) return std::nullopt;
+    return path_[next_ - 1];
+  }
   void clearPath() {
     path_.clear();
     next_ = 0;
