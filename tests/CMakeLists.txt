@@ -99,8 +99,10 @@ if(GG_BUILD_TOOLS)
     add_test(NAME cli_explore_geb079
              COMMAND graphgain explore --config "${PROJECT_SOURCE_DIR}/configs/explore/geb079.yaml"
                      --max-sim-time 60 --no-pictures --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_geb079")
+    # The robot must have left its start (a config whose rules blocked it all round printed the
+    # summary too, after 0.0 m).
     set_tests_properties(cli_explore_geb079 PROPERTIES LABELS cli TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "coverage: +observed")
+                         PASS_REGULAR_EXPRESSION "robot: +[1-9][0-9]*\\.[0-9]+ m driven")
   endif()
 endif()
 

@@ -19,5 +19,10 @@ map:
   # gains ended with no candidate at 69.7 % observed; at 0.15 m both reach 100 % (seed 1).
   resolution: 0.15
   keep_occupied: true
+  # No terrain evidence: the scan's floor has holes (cells the Freiburg scan never saw, free in
+  # this ground truth), and the simulated rays pass through them and on under the floor, which
+  # the evidence reads as drops all round the start (36.97 % observed, the robot never left its
+  # start; the ground truth ignores such holes). The evidence assumes a watertight floor.
+  terrain_resolution: 0.0
 loop:
   max_sim_time_s: 3600.0
