@@ -27,9 +27,9 @@ namespace gg::map {
 /// Heights and positions are in the map frame (OccupancyMap::toLocal), so that far coordinates
 /// keep their precision. The grid is sparse: tiles of kTile x kTile cells, allocated where a ray
 /// passes, in a table of tile pointers over the box of the tiles in use (grown on demand), so a
-/// lookup is two index computations and no hashing. Copies share nothing;
-/// OccupancyMap holds one per map and shares it between its copies. Not thread safe for writes;
-/// const queries may run concurrently.
+/// lookup is two index computations and no hashing. Not copyable; OccupancyMap holds one per
+/// map and shares it between its copies. Not thread safe for writes; const queries may run
+/// concurrently.
 class TerrainEvidence {
  public:
   /// Cells of a tile along each axis.
