@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace gg::map::detail {
@@ -30,17 +31,22 @@ double bandBottom(double ground, double voxel, double max_step) {
   return ground - max_step - 1.5 * voxel - kFace;
 }
 
-bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, double radius,
-              double ground, double voxel, double max_step) {
-  // No pass below the floor anywhere near: the common case, decided from the tiles alone (the
-  // floor found below is at most ground + kFace).
-  const Vec2 lo(x - radius, y - radius), hi(x + radius, y + radius);
-  if (e.lowestPass(lo, hi) >= ground + kFace - kDropEvidenceDepth) return false;
-  // The floor the robot stands on: the returns under its own footprint. The quantised ground is
-  // the highest voxel top under the footprint, which may belong to a platform whose edge the
-  // footprint only touches, and the cells at an obstacle's foot hold returns on its side above
-  // the floor (a planter's side at 0.1-0.3 m made its neighbours, passed over at 5 cm, a drop):
-  // the lower quartile is the floor the footprint mostly stands on.
+// The lower quartile of `hits` (reordered); none with fewer than three.
+std::optional<double> lowerQuartile(std::vector<float>& hits) {
+  if (hits.size() < 3) return std::nullopt;
+  const auto q = hits.begin() + static_cast<std::ptrdiff_t>(hits.size() / 4);
+  std::nth_element(hits.begin(), q, hits.end());
+  return *q;
+}
+
+// The floor the robot stands on: the lower quartile of the lowest returns under its own
+// footprint within the voxel search's reach below `ground`; none with fewer than three. The
+// quantised ground is the highest voxel top under the footprint, which may belong to a platform
+// whose edge the footprint only touches, and the cells at an obstacle's foot hold returns on its
+// side above the floor (a planter's side at 0.1-0.3 m made its neighbours, passed over at 5 cm, a
+// drop): the lower quartile is the floor the footprint mostly stands on.
+std::optional<double> footprintFloor(const TerrainEvidence& e, double x, double y, double footprint,
+                                     double ground, double voxel, double max_step) {
   // One buffer per thread, grown once: no allocation per state.
   thread_local std::vector<float> floor_hits;
   floor_hits.clear();
@@ -48,10 +54,18 @@ bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, do
   forEachCellWithin(e, x, y, footprint, [&](const TerrainEvidence::Cell& c) {
     if (c.hit_min >= bottom && c.hit_min <= ground + kFace) floor_hits.push_back(c.hit_min);
   });
-  if (floor_hits.size() < 3) return false;
-  const auto mid = floor_hits.begin() + static_cast<std::ptrdiff_t>(floor_hits.size() / 4);
-  std::nth_element(floor_hits.begin(), mid, floor_hits.end());
-  const double floor_z = *mid;
+  return lowerQuartile(floor_hits);
+}
+
+bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, double radius,
+              double ground, double voxel, double max_step) {
+  // No pass below the floor anywhere near: the common case, decided from the tiles alone (the
+  // floor found below is at most ground + kFace).
+  const Vec2 lo(x - radius, y - radius), hi(x + radius, y + radius);
+  if (e.lowestPass(lo, hi) >= ground + kFace - kDropEvidenceDepth) return false;
+  const std::optional<double> floor = footprintFloor(e, x, y, footprint, ground, voxel, max_step);
+  if (!floor) return false;
+  const double floor_z = *floor;
   bool drop = false;
   forEachCellWithin(e, x, y, radius, [&](const TerrainEvidence::Cell& c) {
     if (drop || !(c.pass_min < floor_z - kDropEvidenceDepth)) return;
@@ -89,6 +103,55 @@ EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, doubl
     out.spread = hi - lo;
   }
   return out;
+}
+
+namespace {
+
+// Returns up to a step (plus half a cell, the step the ground truth accepts) above the floor are
+// ground the robot may stand on, not its body's; above the clearance they are the body's.
+double bodyBottom(const RobotConfig& robot, const TerrainEvidence& evidence) {
+  return std::max(robot.ground_clearance, robot.max_step) + 0.5 * evidence.resolution();
+}
+double bodyTop(const RobotConfig& robot) { return robot.ground_clearance + robot.body_height; }
+
+// The floor lies at or above the lowest floor return (or the quantised ground `ground_min`,
+// where it is lower or no floor return was found) and at most at `ground_max`: the widest band
+// the body's heights can take.
+bool mayHit(const TerrainEvidence::DiscReturns& under, const RobotConfig& robot,
+            const TerrainEvidence& evidence, double ground_min, double ground_max) {
+  const double lowest =
+      under.floor_count > 0 ? std::min<double>(under.floor_min, ground_min) : ground_min;
+  return under.inBand(lowest + bodyBottom(robot, evidence), ground_max + kFace + bodyTop(robot));
+}
+
+}  // namespace
+
+bool evidenceBodyHit(const TerrainEvidence& evidence, double x, double y, const RobotConfig& robot,
+                     double ground, double voxel) {
+  if (evidence.empty()) return false;
+  // One pass over the cells under the footprint gathers their return bins and the lowest of
+  // the footprint's floor returns; no return in the widest band is the common case, decided
+  // without the floor.
+  const double footprint = robot.footprintRadius();
+  const TerrainEvidence::DiscReturns under = evidence.returnsUnder(
+      Vec2(x, y), footprint, bandBottom(ground, voxel, robot.max_step), ground + kFace);
+  if (!mayHit(under, robot, evidence, ground, ground)) return false;
+  // The body rides on the exact floor where the returns show it (as evidenceVerdict's): on a
+  // floor at 0.17 m the quantised ground is 0.3 m, and a body placed there passed over a
+  // railing's lower rail.
+  const double floor =
+      footprintFloor(evidence, x, y, footprint, ground, voxel, robot.max_step).value_or(ground);
+  return under.inBand(floor + bodyBottom(robot, evidence), floor + bodyTop(robot));
+}
+
+bool evidenceBodyMayHitAlong(const TerrainEvidence& evidence, const Vec2& a, const Vec2& b,
+                             const RobotConfig& robot, double ground_min, double ground_max,
+                             double voxel) {
+  if (evidence.empty()) return false;
+  const TerrainEvidence::DiscReturns along =
+      evidence.returnsAlong(a, b, robot.footprintRadius(),
+                            bandBottom(ground_min, voxel, robot.max_step), ground_max + kFace);
+  return mayHit(along, robot, evidence, ground_min, ground_max);
 }
 
 }  // namespace gg::map::detail

@@ -38,6 +38,24 @@ EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, doubl
                                 const RobotConfig& robot, double clearance, double ground,
                                 double voxel, bool uneven);
 
+/// The terrain evidence's body check of the robot standing at (x, y) (map frame) on the map's
+/// quantised ground `ground`: true when a cell whose square the footprint disc overlaps holds a
+/// return in a bin lying wholly within the body's heights, from max(ground_clearance, max_step)
+/// plus half a cell above the floor to the body's top, the floor being the footprint's exact
+/// floor of evidenceVerdict (or `ground` where the returns do not show it). It catches what the
+/// voxels lose: a door jamb covering a tenth of a 0.3 m voxel that the rays through the door made
+/// free (default world, seed 1: the only collision of the acceptance campaign at 4b8e071), and
+/// a rail the quantised ground lifts the body above.
+bool evidenceBodyHit(const TerrainEvidence& evidence, double x, double y, const RobotConfig& robot,
+                     double ground, double voxel);
+
+/// False when evidenceBodyHit is false for every position on the segment [a, b] (map frame)
+/// whose quantised ground lies in [ground_min, ground_max]: one pass over the cells along a
+/// motion instead of one per sample (true means some sample may hit; check each).
+bool evidenceBodyMayHitAlong(const TerrainEvidence& evidence, const Vec2& a, const Vec2& b,
+                             const RobotConfig& robot, double ground_min, double ground_max,
+                             double voxel);
+
 }  // namespace gg::map::detail
 
 #endif  // GG_MAP_DROP_EVIDENCE_H_

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "cell_memo.h"
 #include "drop_evidence.h"
@@ -186,6 +188,11 @@ bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
 }
 
 StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z, double yaw) const {
+  return classifyState(x, y, ref_ground_z, yaw, /*evidence_body=*/true);
+}
+
+StateResult StateClassifier::classifyState(double x, double y, double ref_ground_z, double yaw,
+                                           bool evidence_body) const {
   StateResult out;
   out.ground_z = ref_ground_z;
   out.position = Vec3(x, y, ref_ground_z + robot_.sensor_height);
@@ -218,8 +225,12 @@ StateResult StateClassifier::classifyAt(double x, double y, double ref_ground_z,
   const double body_z = terrain.ground_z + robot_.ground_clearance + 0.5 * robot_.body_height;
   // FCL decides every collision; the voxel broad phase only skips the call when no occupied
   // voxel meets the body's bounding cylinder (most states in open space).
-  if (bodyNearOccupied(lx, ly, terrain.ground_z) &&
-      collision_.collides(Vec3(lx, ly, body_z), yaw)) {
+  // The terrain evidence then sees surfaces at 0.1 m that a voxel straddling them lost.
+  const TerrainEvidence* evidence = map_.terrain();
+  if ((bodyNearOccupied(lx, ly, terrain.ground_z) &&
+       collision_.collides(Vec3(lx, ly, body_z), yaw)) ||
+      (evidence_body && evidence != nullptr &&
+       detail::evidenceBodyHit(*evidence, lx, ly, robot_, terrain.ground_z, map_.resolution()))) {
     out.state = StateClass::kOccupied;
     out.reason = StateReason::kBodyCollision;
     out.body_center = Vec3(x, y, body_z + o.z());
@@ -305,24 +316,65 @@ MotionResult StateClassifier::sampleMotion(const Vec3& from, const Vec3& to, dou
   double ref = from.z() - robot_.sensor_height;
   out.last_valid = from;
   out.last_valid_fraction = 0.0;
+  out.state = StateClass::kFree;
+  out.fraction = 1.0;
+  // The terrain evidence's body check runs once over the cells along the whole motion, and per
+  // sample only where that pass finds a return a body may meet: the samples' discs overlap, so
+  // per sample it read each cell about four times. It applies to the samples the voxels call
+  // free and to a first unknown one (unknown ranks below occupied).
+  const TerrainEvidence* evidence = map_.terrain();
+  const bool deferred = evidence != nullptr && !evidence->empty() && fast_paths_;
+  struct Sample {
+    Vec3 position;  // world frame
+    double t;
+  };
+  thread_local std::vector<Sample> samples;  // grown once per thread: no allocation per motion
+  samples.clear();
   // Sample 0 is the start state itself: a motion out of an invalid state is invalid.
   for (int i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) / steps;
     const Vec2 xy = from.head<2>() + t * (to - from).head<2>();
-    const StateResult s = classifyAt(xy.x(), xy.y(), ref, yaw);
+    const StateResult s = classifyState(xy.x(), xy.y(), ref, yaw, !deferred);
+    if (deferred && (s.state == StateClass::kFree || s.state == StateClass::kUnknown)) {
+      samples.push_back({s.position, t});
+    }
     if (s.state != StateClass::kFree) {
       out.state = s.state;
       out.fraction = t;
       out.failure_point = s.position;
-      return out;
+      break;
     }
     ref = s.ground_z;
     out.last_valid = s.position;
     out.last_valid_fraction = t;
   }
-  out.state = StateClass::kFree;
-  out.fraction = 1.0;
-  out.failure_point = out.last_valid;
+  if (out.state == StateClass::kFree) out.failure_point = out.last_valid;
+  if (samples.empty()) return out;
+  // Every sample lies on the segment; map frame from here.
+  const Vec3& o = map_.frameOrigin();
+  double g_min = std::numeric_limits<double>::infinity(), g_max = -g_min;
+  for (const Sample& p : samples) {
+    g_min = std::min(g_min, p.position.z() - robot_.sensor_height - o.z());
+    g_max = std::max(g_max, p.position.z() - robot_.sensor_height - o.z());
+  }
+  const Vec2 a = samples.front().position.head<2>() - o.head<2>();
+  const Vec2 b = samples.back().position.head<2>() - o.head<2>();
+  if (!detail::evidenceBodyMayHitAlong(*evidence, a, b, robot_, g_min, g_max, map_.resolution())) {
+    return out;
+  }
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Vec3& p = samples[k].position;
+    if (!detail::evidenceBodyHit(*evidence, p.x() - o.x(), p.y() - o.y(), robot_,
+                                 p.z() - robot_.sensor_height - o.z(), map_.resolution())) {
+      continue;
+    }
+    out.state = StateClass::kOccupied;
+    out.fraction = samples[k].t;
+    out.failure_point = p;
+    out.last_valid = k > 0 ? samples[k - 1].position : from;
+    out.last_valid_fraction = k > 0 ? samples[k - 1].t : 0.0;
+    break;
+  }
   return out;
 }
 

@@ -6,6 +6,27 @@
 #include "gg/common/error.h"
 
 namespace gg::map {
+namespace {
+
+// Adds a tile's `bins` (bit k: bin bin0 + k) to `out`, shifted to out.bin0 (the first tile's,
+// while `first`); bins beyond those of `out` are dropped.
+void mergeBins(TerrainEvidence::DiscReturns& out, bool& first, std::uint64_t bins,
+               std::int64_t bin0) {
+  if (first) {
+    out.bin0 = bin0;
+    first = false;
+  }
+  const std::int64_t shift = bin0 - out.bin0;
+  if (shift == 0) {
+    out.bins |= bins;
+  } else if (shift > 0 && shift < TerrainEvidence::kBins) {
+    out.bins |= bins << shift;
+  } else if (shift < 0 && shift > -TerrainEvidence::kBins) {
+    out.bins |= bins >> -shift;
+  }
+}
+
+}  // namespace
 
 TerrainEvidence::TerrainEvidence(double resolution) : resolution_(resolution) {
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {
@@ -30,7 +51,7 @@ const TerrainEvidence::Tile* TerrainEvidence::findTile(std::int64_t tx, std::int
   return table_[static_cast<std::size_t>(i * ny_ + j)].get();
 }
 
-TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty) {
+TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty, double sensor_z) {
   if (last_ != nullptr && tx == last_tx_ && ty == last_ty_) return *last_;
   std::int64_t i = tx - tx0_, j = ty - ty0_;
   if (i < 0 || j < 0 || i >= nx_ || j >= ny_) {
@@ -59,6 +80,7 @@ TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty) {
   std::unique_ptr<Tile>& slot = table_[static_cast<std::size_t>(i * ny_ + j)];
   if (!slot) {
     slot = std::make_unique<Tile>();
+    slot->bin0 = static_cast<std::int64_t>(std::floor(sensor_z / kBin)) - kBinsBelowSensor;
     ++tiles_;
   }
   last_ = slot.get();
@@ -67,17 +89,143 @@ TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty) {
   return *slot;
 }
 
-TerrainEvidence::Cell& TerrainEvidence::cell(std::int64_t ix, std::int64_t iy, Tile*& out) {
-  const std::int64_t tx = tileOf(ix), ty = tileOf(iy);
-  out = &tile(tx, ty);
-  return out->cells[static_cast<std::size_t>((ix - tx * kTile) * kTile + (iy - ty * kTile))];
-}
-
 TerrainEvidence::Cell TerrainEvidence::at(std::int64_t ix, std::int64_t iy) const {
   const std::int64_t tx = tileOf(ix), ty = tileOf(iy);
   const Tile* t = findTile(tx, ty);
   if (t == nullptr) return Cell{};
   return t->cells[static_cast<std::size_t>((ix - tx * kTile) * kTile + (iy - ty * kTile))];
+}
+
+double TerrainEvidence::binBottom(std::int64_t ix, std::int64_t iy, int k) const {
+  const Tile* t = findTile(tileOf(ix), tileOf(iy));
+  if (t == nullptr) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(t->bin0 + k) * kBin;
+}
+
+bool TerrainEvidence::DiscReturns::inBand(double z0, double z1) const {
+  // The bits of the bins wholly within [z0, z1]; the epsilon keeps a bound on a bin's face
+  // inclusive.
+  constexpr double kEps = 1e-9;
+  const double lo = std::max(std::ceil(z0 / kBin - kEps) - static_cast<double>(bin0), 0.0);
+  const double hi =
+      std::min(std::floor(z1 / kBin + kEps) - 1.0 - static_cast<double>(bin0), kBins - 1.0);
+  if (!(lo <= hi)) return false;  // also NaN bounds
+  const int k0 = static_cast<int>(lo), k1 = static_cast<int>(hi);
+  const std::uint64_t upto =
+      k1 == kBins - 1 ? ~std::uint64_t{0} : (std::uint64_t{1} << (k1 + 1)) - 1;
+  return (bins & upto & ~((std::uint64_t{1} << k0) - 1)) != 0;
+}
+
+template <typename Visit>
+void TerrainEvidence::gather(std::int64_t ix0, std::int64_t ix1, std::int64_t iy0, std::int64_t iy1,
+                             DiscReturns& out, Visit&& visit) const {
+  bool first = true;
+  for (std::int64_t tx = tileOf(ix0); tx <= tileOf(ix1); ++tx) {
+    for (std::int64_t ty = tileOf(iy0); ty <= tileOf(iy1); ++ty) {
+      const Tile* t = findTile(tx, ty);
+      if (t == nullptr) continue;
+      std::uint64_t bins = 0;
+      const std::int64_t ax = std::max(ix0, tx * kTile), bx = std::min(ix1, tx * kTile + kTile - 1);
+      const std::int64_t ay = std::max(iy0, ty * kTile), by = std::min(iy1, ty * kTile + kTile - 1);
+      for (std::int64_t ix = ax; ix <= bx; ++ix) {
+        const Cell* row = &t->cells[static_cast<std::size_t>((ix - tx * kTile) * kTile)];
+        for (std::int64_t iy = ay; iy <= by; ++iy) visit(ix, iy, row[iy - ty * kTile], bins);
+      }
+      mergeBins(out, first, bins, t->bin0);
+    }
+  }
+}
+
+TerrainEvidence::DiscReturns TerrainEvidence::returnsUnder(const Vec2& c, double radius, double lo,
+                                                           double hi) const {
+  DiscReturns out;
+  const std::int64_t ix0 = index(c.x() - radius), ix1 = index(c.x() + radius);
+  const std::int64_t iy0 = index(c.y() - radius), iy1 = index(c.y() + radius);
+  const double r2 = radius * radius, overlap2 = r2 - 1e-9;
+  const double half = 0.5 * resolution_;
+  // Per column of the box: the squared distances from the centre to the cells' centres and to
+  // their nearest points across y, which every row reuses (one pair of buffers per thread, grown
+  // once: no allocation per query).
+  thread_local std::vector<double> centre_y2, near_y2;
+  const auto span_y = static_cast<std::size_t>(iy1 - iy0 + 1);
+  centre_y2.resize(span_y);
+  near_y2.resize(span_y);
+  for (std::size_t j = 0; j < span_y; ++j) {
+    const double cy = centre(iy0 + static_cast<std::int64_t>(j)) - c.y();
+    const double ey = std::max(std::abs(cy) - half, 0.0);
+    centre_y2[j] = cy * cy;
+    near_y2[j] = ey * ey;
+  }
+  std::int64_t row_x = std::numeric_limits<std::int64_t>::min();
+  double centre_x2 = 0.0, near_x2 = 0.0;
+  gather(ix0, ix1, iy0, iy1, out,
+         [&](std::int64_t ix, std::int64_t iy, const Cell& cell, std::uint64_t& bins) {
+           if (ix != row_x) {
+             const double cx = centre(ix) - c.x();
+             const double ex = std::max(std::abs(cx) - half, 0.0);
+             centre_x2 = cx * cx;
+             near_x2 = ex * ex;
+             row_x = ix;
+           }
+           const auto j = static_cast<std::size_t>(iy - iy0);
+           // The square overlaps the disc (strictly: touching a face is no overlap).
+           if (near_x2 + near_y2[j] < overlap2) bins |= cell.hit_bins;
+           if (centre_x2 + centre_y2[j] <= r2 && cell.hit_min >= lo && cell.hit_min <= hi) {
+             out.floor_min = std::min(out.floor_min, cell.hit_min);
+             ++out.floor_count;
+           }
+         });
+  return out;
+}
+
+TerrainEvidence::DiscReturns TerrainEvidence::returnsAlong(const Vec2& a, const Vec2& b,
+                                                           double radius, double lo,
+                                                           double hi) const {
+  DiscReturns out;
+  bool first = true;
+  const Vec2 d = b - a;
+  // A cell's square meets a disc centred on the segment only if the cell's centre lies within
+  // the radius plus half the cell's diagonal of the segment. Per row of cells (x = const), the
+  // centres within that reach lie within `reach` in y of the segment's points within `reach` in
+  // x: a span, so each cell is visited once and tested with nothing but its contents.
+  const double reach = radius + 0.5 * std::sqrt(2.0) * resolution_ + 1e-9;
+  const std::int64_t ix0 = index(std::min(a.x(), b.x()) - reach);
+  const std::int64_t ix1 = index(std::max(a.x(), b.x()) + reach);
+  for (std::int64_t ix = ix0; ix <= ix1; ++ix) {
+    const double cx = centre(ix);
+    double t0 = 0.0, t1 = 1.0;
+    if (d.x() != 0.0) {
+      t0 = std::max(0.0, std::min((cx - reach - a.x()) / d.x(), (cx + reach - a.x()) / d.x()));
+      t1 = std::min(1.0, std::max((cx - reach - a.x()) / d.x(), (cx + reach - a.x()) / d.x()));
+      if (t0 > t1) continue;
+    } else if (std::abs(cx - a.x()) > reach) {
+      continue;
+    }
+    const double y0 = a.y() + t0 * d.y(), y1 = a.y() + t1 * d.y();
+    const std::int64_t iy0 = index(std::min(y0, y1) - reach);
+    const std::int64_t iy1 = index(std::max(y0, y1) + reach);
+    const std::int64_t tx = tileOf(ix);
+    for (std::int64_t ty = tileOf(iy0); ty <= tileOf(iy1); ++ty) {
+      const Tile* t = findTile(tx, ty);
+      if (t == nullptr) continue;
+      const Cell* row = &t->cells[static_cast<std::size_t>((ix - tx * kTile) * kTile)];
+      const std::int64_t ay = std::max(iy0, ty * kTile) - ty * kTile;
+      const std::int64_t by = std::min(iy1, ty * kTile + kTile - 1) - ty * kTile;
+      std::uint64_t bins = 0;
+      for (std::int64_t j = ay; j <= by; ++j) {
+        const Cell& cell = row[j];
+        bins |= cell.hit_bins;
+        // Floor returns from every cell visited, not only those within `radius`: a lower
+        // lowest floor only widens the band the caller tests.
+        if (cell.hit_min >= lo && cell.hit_min <= hi) {
+          out.floor_min = std::min(out.floor_min, cell.hit_min);
+          ++out.floor_count;
+        }
+      }
+      mergeBins(out, first, bins, t->bin0);
+    }
+  }
+  return out;
 }
 
 float TerrainEvidence::lowestPass(const Vec2& lo, const Vec2& hi) const {
@@ -91,16 +239,6 @@ float TerrainEvidence::lowestPass(const Vec2& lo, const Vec2& hi) const {
     }
   }
   return out;
-}
-
-void TerrainEvidence::noteHit(std::int64_t ix, std::int64_t iy, double z, double tol,
-                              std::vector<Index>& out) {
-  Tile* tile = nullptr;
-  Cell& c = cell(ix, iy, tile);
-  const float zf = static_cast<float>(z);
-  if (zf >= c.hit_min) return;
-  if (!(zf >= c.hit_min - tol)) out.push_back({ix, iy});
-  c.hit_min = zf;
 }
 
 void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
@@ -137,7 +275,7 @@ void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
   std::int64_t lx = 0, ly = 0;  // the cell's place in tile t
   const auto enter = [&] {
     const std::int64_t tx = tileOf(ix), ty = tileOf(iy);
-    t = &tile(tx, ty);
+    t = &tile(tx, ty, origin.z());
     lx = ix - tx * kTile;
     ly = iy - ty * kTile;
   };
@@ -172,11 +310,25 @@ void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
     iy = ey;
     enter();
   }
-  if (hit) {
-    noteHit(ex, ey, end.z(), change_tolerance, changed);
-  } else {
+  if (!hit) {
     pass(end.z());
+    return;
   }
+  Cell& c = t->cells[static_cast<std::size_t>(lx * kTile + ly)];
+  const float zf = static_cast<float>(end.z());
+  bool noted = false;
+  if (zf < c.hit_min) {
+    noted = !(zf >= c.hit_min - tol);
+    c.hit_min = zf;
+  }
+  const std::int64_t k = static_cast<std::int64_t>(std::floor(end.z() / kBin)) - t->bin0;
+  if (k >= 0 && k < kBins) {
+    const std::uint64_t bit = std::uint64_t{1} << k;
+    noted = noted || (c.hit_bins & bit) == 0;
+    c.hit_bins |= bit;
+    t->hit_bins |= bit;
+  }
+  if (noted) changed.push_back({ex, ey});
 }
 
 }  // namespace gg::map

@@ -19,9 +19,10 @@ struct MapConfig {
   /// sensor a hit means the voxel holds a surface, which is what the collision check needs.
   bool keep_occupied = false;
   /// Cell edge (m) of the terrain evidence (TerrainEvidence) recorded beside the voxels from
-  /// each scan's exact rays, which StateClassifier reads to find the drops and steps the voxels
-  /// cannot show (a pit's rim inside a voxel, a 0.4 m platform that the voxels quantise to a
-  /// 0.3 m step); 0 (DSVP's map, the default) records none.
+  /// each scan's exact rays, which StateClassifier reads to find the drops, steps and obstacles
+  /// the voxels cannot show (a pit's rim inside a voxel, a 0.4 m platform that the voxels
+  /// quantise to a 0.3 m step, a door jamb in a voxel the rays through the door made free); 0
+  /// (DSVP's map, the default) records none.
   double terrain_resolution = 0.0;
   /// With terrain evidence: how far beyond the footprint (m) a cell with evidence of a drop makes
   /// the state a drop. The rays that prove a drop begin to pass below the floor some way beyond

@@ -35,7 +35,9 @@ enum class StateReason : std::uint8_t {
   /// The footprint's ground heights (voxel tops, or the terrain evidence's exact returns) spread
   /// beyond the step or slope limit.
   kRoughTerrain,
-  kBodyCollision,    ///< The body overlaps a known occupied voxel.
+  /// The body overlaps a known occupied voxel, or a terrain evidence cell with a return within
+  /// the body's heights.
+  kBodyCollision,
   kFloorUnobserved,  ///< Too few footprint columns have observed ground.
   kSlabUnobserved    ///< A voxel of the slab around the sensor over the footprint is unknown.
 };
@@ -85,7 +87,8 @@ struct MotionResult {
 /// both untraversable = occupied; too few columns with observed ground = unknown; with the map's
 /// terrain evidence, a ray below the floor near the footprint or an exact height spread beyond
 /// the limits = occupied, see MapConfig::terrain_resolution); FCL body
-/// collision against known occupied cells = occupied; any unknown cell in the slab of
+/// collision against known occupied cells, or the terrain evidence's returns within the body's
+/// heights = occupied; any unknown cell in the slab of
 /// +-observed_half_height around the sensor over the footprint = unknown; otherwise free.
 /// Occupied takes precedence over unknown. Half a voxel of height tolerance absorbs the map's
 /// height quantisation. The ground is the quantised ground of ground_level.h (the top face of the
@@ -158,6 +161,10 @@ class StateClassifier {
   bool bodyNearOccupied(double x, double y, double ground_z) const;
   CellState cell(const octomap::OcTreeKey& key) const;
   MotionResult sampleMotion(const Vec3& from, const Vec3& to, double yaw) const;
+  // classifyAt, with the terrain evidence's body check left out when `evidence_body` is false
+  // (sampleMotion runs it once for the whole motion instead).
+  StateResult classifyState(double x, double y, double ref_ground_z, double yaw,
+                            bool evidence_body) const;
 
   const OccupancyMap& map_;
   RobotConfig robot_;
