@@ -329,8 +329,11 @@ ExploreResult Explorer::run(const Hooks& hooks) {
   Stage stage = Stage::kLocal;
   int iterations = 0;
   std::optional<Termination> end;
-  double watchdog_from = 0.0;  // the watchdog measures progress since this time
-  bool escape = false;         // the next global iteration was started by the watchdog
+  // The watchdog measures progress since this time: from the end of the start-up, whose full
+  // turn adds little to the first scan's 360-degree view (with a 3 s watchdog it fired before
+  // the first local iteration, and the global stage, without a graph yet, ended the run).
+  double watchdog_from = s.t;
+  bool escape = false;  // the next global iteration was started by the watchdog
   while (!(end = s.shouldStop(iterations))) {
     const double timeout = s.config.loop.progress_timeout_s;
     if (stage == Stage::kLocal && timeout > 0.0 &&

@@ -151,5 +151,27 @@ TEST(Explorer, ReturnsHomeWhenAsked) {
   EXPECT_TRUE(r.collisions.empty());
 }
 
+TEST(Explorer, TheWatchdogRelocatesTheRobotWhenCoverageStopsGrowing) {
+  // No coverage gain counts as progress (each is below stall_min_gain), so the 2 s watchdog
+  // fires whenever the local stage has driven for 2 s: a global iteration that sends the robot
+  // to a frontier or candidate, beyond the window where there is one, and the exploration still
+  // completes. (It measures from the end of the start-up: from t = 0 it fired before the first
+  // local iteration, and the global stage, without a graph yet, ended the run at 55 %.)
+  Loaded l = load(gain::GainMethod::kGraph);
+  l.config.loop.progress_timeout_s = 2.0;
+  l.config.loop.stall_min_gain = 0.5;
+  const ExploreResult r = Explorer(l.truth, l.config).run();
+  EXPECT_GT(r.watchdog_relocations, 0);
+  int global = 0;
+  for (const IterationRecord& it : r.iterations) global += it.stage == Stage::kGlobal ? 1 : 0;
+  EXPECT_GE(global, r.watchdog_relocations);
+  EXPECT_TRUE(r.completed);
+  EXPECT_GE(r.coverage.observedFraction(), 0.99);
+  EXPECT_TRUE(r.collisions.empty());
+  // Off, it never fires.
+  l.config.loop.progress_timeout_s = 0.0;
+  EXPECT_EQ(Explorer(l.truth, l.config).run().watchdog_relocations, 0);
+}
+
 }  // namespace
 }  // namespace gg::explore
