@@ -132,9 +132,12 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
   // in a wall or floor), reached at the global-graph node x/y-closest to the cluster's frontier
   // nearest the robot (same storey) that sees it, so that a frontier behind a wall does not
   // count. The second takes any cluster at that frontier's x/y-closest node, as a frontier
-  // behind a door may be seen by no node yet. A cluster without a node, or whose node the robot
-  // stands at, is given up; one whose node it cannot reach on the graph, or within
-  // min_distance (beyond the clean radius), is skipped.
+  // behind a door may be seen by no node yet. Only nodes beyond the clean radius of the robot
+  // count: the robot has just looked from the nodes it stands at, and a frontier it saw from
+  // there without observing it may be observable from elsewhere (railing alcove, Graph Gain
+  // seed 2: the alcove's frontiers, seen through the railing from the node in front of it, were
+  // given up and the run ended at 74 %). A cluster without such a node is given up; one whose
+  // node the robot cannot reach on the graph, or within min_distance, is skipped.
   // Nearest first, not DSVP's newest first: the newest frontiers lie where the robot has just
   // been, often pockets it cannot see into, and chasing them one by one left whole corridors
   // unexplored when the run stalled (default world, seeds 2 and 5).
@@ -156,17 +159,22 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
         if (dk < (list[rep].position.head<2>() - robot).squaredNorm()) rep = k;
       }
       const Vec3& f = list[rep].position;
+      const double clean2 = config.loop.clean_radius_m * config.loop.clean_radius_m;
+      const auto away = [&](int n) {
+        return (graph.nodes()[n].head<2>() - robot).squaredNorm() > clean2;
+      };
       const int node =
-          strict ? graph.nearestWithin(
-                       f, config.loop.frontier_reach_m, max_dz,
-                       [&](int n) { return Frontiers::visible(*map, graph.nodes()[n], f); })
-                 : graph.nearestWithin(f, config.loop.frontier_reach_m, max_dz);
+          strict
+              ? graph.nearestWithin(
+                    f, config.loop.frontier_reach_m, max_dz,
+                    [&](int n) { return away(n) && Frontiers::visible(*map, graph.nodes()[n], f); })
+              : graph.nearestWithin(f, config.loop.frontier_reach_m, max_dz, away);
       if (strict && node < 0) continue;  // left to the second pass
-      const double d = node >= 0 ? (graph.nodes()[node].head<2>() - robot).norm() : 0.0;
-      if (node < 0 || d <= config.loop.clean_radius_m) {
+      if (node < 0) {
         give_up.push_back(f.head<2>());
         continue;
       }
+      const double d = (graph.nodes()[node].head<2>() - robot).norm();
       // Unreachable now is not given up: the graph may reach it after the next windows.
       if (!std::isfinite(cost[node])) continue;
       if (d <= min_distance) continue;
