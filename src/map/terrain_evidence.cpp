@@ -326,7 +326,6 @@ void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
     const std::uint64_t bit = std::uint64_t{1} << k;
     noted = noted || (c.hit_bins & bit) == 0;
     c.hit_bins |= bit;
-    t->hit_bins |= bit;
   }
   if (noted) changed.push_back({ex, ey});
 }

@@ -115,8 +115,7 @@ class TerrainEvidence {
   struct Tile {
     std::array<Cell, kTile * kTile> cells;
     float pass_min = std::numeric_limits<float>::infinity();
-    std::int64_t bin0 = 0;       // global index of the bin of bit 0 (bin i: [i, i + 1) kBin)
-    std::uint64_t hit_bins = 0;  // union of the cells' hit_bins
+    std::int64_t bin0 = 0;  // global index of the bin of bit 0 (bin i: [i, i + 1) kBin)
   };
   static std::int64_t tileOf(std::int64_t i);
   // Runs visit(ix, iy, cell, bins) for every existing cell of the box [ix0, ix1] x [iy0, iy1],
