@@ -171,7 +171,6 @@ void ExplorationRRG::freeMemory() {
     delete n;
   }
   nodes_.clear();
-  xy_.clear();
   for (ob::State* s : failure_states_) si_->freeState(s);
   failure_states_.clear();
   failure_yaw_.clear();

@@ -1,6 +1,7 @@
 // ExplorationRRG: one extension attempt, the RRG connections, the failure records, and what a
 // new iteration takes over from the previous one (seed nodes, carried V_ch).
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -55,19 +56,11 @@ void ExplorationRRG::sampleInWindow(ob::State* out) {
 
 ExplorationRRG::Node* ExplorationRRG::nearest(const Node& query) const {
   if (!pinned_) return nn_->nearest(const_cast<Node*>(&query));
-  // The planar graph holds a few hundred nodes: a linear scan over packed x, y beats GNAT's
-  // indirect distance calls (same exact nearest; ties to the oldest node).
-  const Vec2 q = query.position.head<2>();
-  std::size_t best = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < xy_.size(); ++i) {
-    const double d2 = (xy_[i] - q).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = i;
-    }
-  }
-  return nodes_[best];
+  // The planar graph's distance is x/y: the spacing grid's exact nearest point (ties to the
+  // oldest node, as a scan over every node), without GNAT's indirect distance calls or a scan
+  // per sampling attempt, tens of thousands per solve in a saturated window.
+  assert(spacing_grid_.size() == nodes_.size());
+  return nodes_[spacing_grid_.nearest(query.position.head<2>())];
 }
 
 int ExplorationRRG::addNode(ob::State* state, int parent, const Vec3& position) {
@@ -77,7 +70,6 @@ int ExplorationRRG::addNode(ob::State* state, int parent, const Vec3& position) 
   n->parent = parent;
   n->position = position;
   nodes_.push_back(n);
-  xy_.push_back(position.head<2>());
   if (pinned_) spacing_grid_.add(position.head<2>());
   nn_->add(n);
   if (parent >= 0) {

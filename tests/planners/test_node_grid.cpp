@@ -1,5 +1,7 @@
 // The planner's spacing grid against the brute-force test it replaced (the oracle).
+#include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -40,6 +42,53 @@ TEST(NodeGridTest, AgreesWithBruteForceInsideAndOutsideTheWindow) {
   }
   EXPECT_GT(hits, queries / 10);  // both outcomes are exercised
   EXPECT_LT(hits, queries);
+}
+
+// The test's own oracle: smallest squared distance, ties to the first point added.
+int bruteNearest(const std::vector<Vec2>& points, const Vec2& q) {
+  int best = -1;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double d2 = (points[i] - q).squaredNorm();
+    if (best < 0 || d2 < (points[best] - q).squaredNorm()) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+TEST(NodeGridTest, NearestIsTheScansPointWithTiesToTheOldest) {
+  // Near the origin and at far coordinates (the far-problem benchmark's scale), with dense and
+  // sparse points: dense points end the ring search early, a few points far apart make it run
+  // out of blocks and scan, points beyond the window sit in border blocks, and in the small grid
+  // and with many points the rings reach every block.
+  for (const Vec2& centre : {Vec2(3.1, -4.7), Vec2(600000.0, 5000001.0)}) {
+    for (const auto& [half, count] :
+         {std::pair(Vec2(15.0, 9.0), 3), std::pair(Vec2(15.0, 9.0), 40),
+          std::pair(Vec2(15.0, 9.0), 600), std::pair(Vec2(2.0, 1.5), 90)}) {
+      NodeGrid grid;
+      grid.reset(centre, half, 0.8);
+      EXPECT_EQ(grid.nearest(centre), -1);
+      std::mt19937 rng(count);
+      std::uniform_real_distribution<double> u(-1.3, 1.3);
+      std::vector<Vec2> points;
+      for (int i = 0; i < count; ++i) {
+        // Every fifth point on a 0.4 m lattice and every seventh a repeat: equal distances.
+        Vec2 p = centre + Vec2(half.x() * u(rng), half.y() * u(rng));
+        if (i % 5 == 0) p = centre + 0.4 * (Vec2(u(rng), u(rng)) * 20.0).array().round().matrix();
+        if (i % 7 == 6) p = points[i / 2];
+        grid.add(p);
+        points.push_back(p);
+      }
+      ASSERT_EQ(grid.size(), points.size());
+      for (int k = 0; k < 3000; ++k) {
+        Vec2 q = centre + Vec2(1.5 * half.x() * u(rng), 1.5 * half.y() * u(rng));
+        if (k % 3 == 0) q = centre + 0.2 * (Vec2(u(rng), u(rng)) * 40.0).array().round().matrix();
+        if (k % 11 == 0) q = centre + 8.0 * Vec2(half.x() * u(rng), half.y() * u(rng));
+        const int expected = bruteNearest(points, q);
+        ASSERT_EQ(grid.nearest(q), expected) << "query (" << q.x() << ", " << q.y() << ")";
+        ASSERT_EQ(grid.nearestByScan(q), expected);
+      }
+      EXPECT_EQ(grid.nearest(Vec2(std::nan(""), 0.0)), 0);  // as the scan: no d2 < infinity
+    }
+  }
 }
 
 TEST(NodeGridTest, DistanceEqualToTheRadiusIsNotWithin) {

@@ -222,8 +222,7 @@ class ExplorationRRG : public ompl::base::Planner {
   ompl::base::StateSamplerPtr sampler_;
   std::shared_ptr<ompl::NearestNeighbors<Node*>> nn_;
   std::vector<Node*> nodes_;
-  std::vector<Vec2> xy_;   // x, y of every node, packed for the planar graph's nearest node
-  NodeGrid spacing_grid_;  // the planar graph's nodes, for the minimum vertex spacing
+  NodeGrid spacing_grid_;  // the planar graph's nodes: minimum vertex spacing, nearest node
   // OMPL states of the failure records, made on demand by getPlannerData (a record costs no
   // state allocation during growth), and the heading each record's state gets.
   mutable std::vector<ompl::base::State*> failure_states_;
