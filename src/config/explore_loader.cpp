@@ -75,6 +75,7 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.no_gain_windows = integer(m, "no_gain_windows", l.no_gain_windows);
   l.clean_radius_m = m.number("clean_radius_m", l.clean_radius_m);
   l.progress_timeout_s = m.number("progress_timeout_s", l.progress_timeout_s);
+  l.end_without_frontiers = m.boolean("end_without_frontiers", l.end_without_frontiers);
   l.candidate_refresh_m = m.number("candidate_refresh_m", l.candidate_refresh_m);
   l.frontier_lattice_m = m.number("frontier_lattice_m", l.frontier_lattice_m);
   l.frontier_reach_m = m.number("frontier_reach_m", l.frontier_reach_m);

@@ -200,8 +200,10 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   frontiers.clean(sensor.head<2>());
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
+  // One watchdog period without coverage gain and no frontier left anywhere: explored out.
+  const bool explored_out = escape && config.loop.end_without_frontiers && frontiers.size() == 0;
   std::optional<std::pair<Candidate, std::vector<int>>> relocation;
-  if (from >= 0 && escape) {
+  if (from >= 0 && escape && !explored_out) {
     // The watchdog fired: the local stage kept choosing viewpoints here whose gain the LiDAR
     // never realised (unknown pockets it cannot see into, or explored space outside the
     // current hull). Leave the window for the nearest frontier cluster beyond it, where the map
@@ -215,7 +217,7 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
       if (relocation) rec.outcome = Outcome::kGlobalPlan;
     }
   }
-  if (!relocation && from >= 0) {
+  if (!relocation && from >= 0 && !explored_out) {
     // DSVP relocates to global frontiers; the candidates (nodes of positive gain) are the
     // fallback when none is reachable.
     relocation = frontierRelocation(from, 0.0);

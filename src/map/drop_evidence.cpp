@@ -78,6 +78,23 @@ bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, do
   return drop;
 }
 
+// Returns up to a step (plus half a cell, the step the ground truth accepts) above the floor are
+// ground the robot may stand on, not its body's; above the clearance they are the body's.
+double bodyBottom(const RobotConfig& robot, const TerrainEvidence& evidence) {
+  return std::max(robot.ground_clearance, robot.max_step) + 0.5 * evidence.resolution();
+}
+double bodyTop(const RobotConfig& robot) { return robot.ground_clearance + robot.body_height; }
+
+// The floor lies at or above the lowest floor return (or the quantised ground `ground_min`,
+// where it is lower or no floor return was found) and at most at `ground_max`: the widest band
+// the body's heights can take.
+bool mayHit(const TerrainEvidence::DiscReturns& under, const RobotConfig& robot,
+            const TerrainEvidence& evidence, double ground_min, double ground_max) {
+  const double lowest =
+      under.floor_count > 0 ? std::min<double>(under.floor_min, ground_min) : ground_min;
+  return under.inBand(lowest + bodyBottom(robot, evidence), ground_max + kFace + bodyTop(robot));
+}
+
 }  // namespace
 
 EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
@@ -104,27 +121,6 @@ EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, doubl
   }
   return out;
 }
-
-namespace {
-
-// Returns up to a step (plus half a cell, the step the ground truth accepts) above the floor are
-// ground the robot may stand on, not its body's; above the clearance they are the body's.
-double bodyBottom(const RobotConfig& robot, const TerrainEvidence& evidence) {
-  return std::max(robot.ground_clearance, robot.max_step) + 0.5 * evidence.resolution();
-}
-double bodyTop(const RobotConfig& robot) { return robot.ground_clearance + robot.body_height; }
-
-// The floor lies at or above the lowest floor return (or the quantised ground `ground_min`,
-// where it is lower or no floor return was found) and at most at `ground_max`: the widest band
-// the body's heights can take.
-bool mayHit(const TerrainEvidence::DiscReturns& under, const RobotConfig& robot,
-            const TerrainEvidence& evidence, double ground_min, double ground_max) {
-  const double lowest =
-      under.floor_count > 0 ? std::min<double>(under.floor_min, ground_min) : ground_min;
-  return under.inBand(lowest + bodyBottom(robot, evidence), ground_max + kFace + bodyTop(robot));
-}
-
-}  // namespace
 
 bool evidenceBodyHit(const TerrainEvidence& evidence, double x, double y, const RobotConfig& robot,
                      double ground, double voxel) {

@@ -109,6 +109,44 @@ TEST(Explorer, RejectsAStartOutsideTheWorldAndBadLoopSettings) {
   }
 }
 
+TEST(Explorer, AWatchdogEscapeWithNoFrontierLeftEndsTheRun) {
+  // The railing alcove, seed 2, where Graph Gain keeps candidates once the map has no frontier
+  // left, with the watchdog firing after every 2 s of local driving (as in the watchdog test
+  // below). With the rule on, the first escape that finds no global frontier ends the run as
+  // explored out; with it off, such escapes relocate the robot to the global graph's remaining
+  // candidates and the run goes on.
+  const config::ExploreFile file =
+      config::loadExploreFile(std::string(GG_CONFIGS_DIR) + "/explore/railing_alcove.yaml");
+  const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);
+  ExploreConfig c = file.config;
+  ASSERT_EQ(c.gain.method, gain::GainMethod::kGraph);
+  ASSERT_TRUE(c.loop.end_without_frontiers);  // the default
+  c.seed = 2;
+  c.loop.progress_timeout_s = 2.0;
+  c.loop.stall_min_gain = 0.5;
+  c.loop.max_sim_time_s = 600.0;
+  const ExploreResult on = Explorer(truth, c).run();
+  EXPECT_EQ(on.termination, Termination::kNoCandidates);
+  ASSERT_FALSE(on.iterations.empty());
+  const IterationRecord& last = on.iterations.back();
+  EXPECT_EQ(last.stage, Stage::kGlobal);
+  EXPECT_EQ(last.outcome, Outcome::kNoCandidate);
+  EXPECT_EQ(last.frontiers, 0u);
+  EXPECT_GE(on.coverage.observedFraction(), 0.99);
+  EXPECT_TRUE(on.collisions.empty());
+
+  c.loop.end_without_frontiers = false;
+  const ExploreResult off = Explorer(truth, c).run();
+  int relocations_without_frontiers = 0;
+  for (const IterationRecord& it : off.iterations) {
+    relocations_without_frontiers +=
+        it.stage == Stage::kGlobal && it.frontiers == 0 && it.outcome == Outcome::kGlobalPlan;
+  }
+  EXPECT_GT(relocations_without_frontiers, 0);
+  EXPECT_GT(off.sim_time_s, on.sim_time_s);
+  EXPECT_TRUE(off.collisions.empty());
+}
+
 }  // namespace
 }  // namespace gg::explore
 

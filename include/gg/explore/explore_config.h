@@ -57,6 +57,13 @@ struct LoopConfig {
   /// stage relocates the robot (0 disables it). It breaks the loops between viewpoints whose gain
   /// never materialises, e.g. space that only a detour reveals.
   double progress_timeout_s = 30.0;
+  /// A watchdog escape that finds no global frontier left ends the run as explored out
+  /// (`no_candidates`, or the drive home) instead of relocating to the global graph's remaining
+  /// candidates: with no frontier in the map, their gain is one the map cannot confirm. Graph
+  /// Gain keeps such candidates in explored space (cells outside the hull stay outside whatever
+  /// the map knows of them), so without this its runs on the default world ended only by the
+  /// stall rule, 300 s of driving later; DSVP, too, ends when no global frontier remains.
+  bool end_without_frontiers = true;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the
   /// local stage has just looked there and found nothing (DSVP "cleans" frontiers within 3 m).
   double clean_radius_m = 3.0;
