@@ -40,18 +40,40 @@ class CellMemo {
     resetTable();
   }
 
-  /// The state of `key`, from the memo or from lookup() (then remembered).
+  /// The state of `key`, from the memo or from lookup() (then remembered). The dense box's hit,
+  /// the common case, is small enough to inline into the classifier's column walks; the rest
+  /// (first use after a reset, a miss, the table) is out of line.
   template <typename Lookup>
   CellState get(const octomap::OcTreeKey& key, Lookup&& lookup) {
+    if (anchored_) {
+      const std::size_t i = denseIndex(key);
+      if (i != kOutside && dense_[i] != 0) return static_cast<CellState>(dense_[i] - 1);
+    }
+    return getSlow(key, lookup);
+  }
+
+ private:
+  static constexpr std::size_t kDenseX = 128, kDenseY = 128, kDenseZ = 64;
+  static constexpr std::size_t kOutside = ~std::size_t{0};
+
+  // The dense array's index of `key` (z fastest: the classifier walks columns), or kOutside.
+  std::size_t denseIndex(const octomap::OcTreeKey& key) const {
+    // Unsigned differences: keys below the box's corner wrap to large values.
+    const unsigned dx = static_cast<unsigned>(key[0]) - origin_[0];
+    const unsigned dy = static_cast<unsigned>(key[1]) - origin_[1];
+    const unsigned dz = static_cast<unsigned>(key[2]) - origin_[2];
+    if (dx >= kDenseX || dy >= kDenseY || dz >= kDenseZ) return kOutside;
+    return (dx * kDenseY + dy) * kDenseZ + dz;
+  }
+
+  template <typename Lookup>
+  __attribute__((noinline)) CellState getSlow(const octomap::OcTreeKey& key, Lookup&& lookup) {
     if (!dense_.empty()) {
       if (!anchored_) anchor(key);
-      // Unsigned differences: keys below the box's corner wrap to large values.
-      const unsigned dx = static_cast<unsigned>(key[0]) - origin_[0];
-      const unsigned dy = static_cast<unsigned>(key[1]) - origin_[1];
-      const unsigned dz = static_cast<unsigned>(key[2]) - origin_[2];
-      if (dx < kDenseX && dy < kDenseY && dz < kDenseZ) {
-        // z fastest: the classifier walks columns. 0 = not looked up, else state + 1.
-        std::uint8_t& v = dense_[(dx * kDenseY + dy) * kDenseZ + dz];
+      const std::size_t i = denseIndex(key);
+      if (i != kOutside) {
+        // 0 = not looked up, else state + 1.
+        std::uint8_t& v = dense_[i];
         if (v != 0) return static_cast<CellState>(v - 1);
         const CellState s = lookup();
         v = static_cast<std::uint8_t>(static_cast<std::uint8_t>(s) + 1);
@@ -67,7 +89,7 @@ class CellMemo {
         if (4 * used_ >= 3 * size_) {
           if (!reset_when_full_) return lookup();
           resetTable();  // the dense box keeps its voxels
-          return get(key, lookup);
+          return getSlow(key, lookup);
         }
         ++used_;
         s.generation = generation_;
@@ -79,9 +101,6 @@ class CellMemo {
       h = (h + 1) & (size_ - 1);
     }
   }
-
- private:
-  static constexpr std::size_t kDenseX = 128, kDenseY = 128, kDenseZ = 64;
 
   void resetTable() {
     used_ = 0;

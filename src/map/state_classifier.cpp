@@ -83,7 +83,9 @@ StateClassifier::MemoScope::~MemoScope() {
   scope_map = nullptr;
 }
 
-CellState StateClassifier::cell(const octomap::OcTreeKey& key) const {
+// Inline: the column walks below call it for every voxel they look at, most of them hits in the
+// memo's dense box.
+inline CellState StateClassifier::cell(const octomap::OcTreeKey& key) const {
   if (active_memo == nullptr) return map_.cellState(key);
   return active_memo->get(key, [&] { return map_.cellState(key); });
 }
