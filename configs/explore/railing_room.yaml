@@ -79,4 +79,4 @@ loop:
   max_sim_time_s: 3600.0
   stall_time_s: 300.0
   progress_timeout_s: 30.0
-  end_without_frontiers: true   # a watchdog escape with no frontier left ends the run
+  end_without_frontiers: true   # no frontier left, no gain for progress_timeout_s: the end

@@ -109,12 +109,12 @@ TEST(Explorer, RejectsAStartOutsideTheWorldAndBadLoopSettings) {
   }
 }
 
-TEST(Explorer, AWatchdogEscapeWithNoFrontierLeftEndsTheRun) {
+TEST(Explorer, NoFrontierLeftAndNoGainForAWatchdogPeriodEndsTheRun) {
   // The railing alcove, seed 2, where Graph Gain keeps candidates once the map has no frontier
-  // left, with the watchdog firing after every 2 s of local driving (as in the watchdog test
-  // below). With the rule on, the first escape that finds no global frontier ends the run as
-  // explored out; with it off, such escapes relocate the robot to the global graph's remaining
-  // candidates and the run goes on.
+  // left, with the watchdog firing after every 2 s of local driving, as no coverage gain counts
+  // as progress (as in the watchdog test below). With the rule on, the first global
+  // iteration that finds no global frontier ends the run as explored out; with it off, such
+  // iterations relocate the robot to the global graph's remaining candidates and the run goes on.
   const config::ExploreFile file =
       config::loadExploreFile(std::string(GG_CONFIGS_DIR) + "/explore/railing_alcove.yaml");
   const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);

@@ -57,7 +57,8 @@ struct LoopConfig {
   /// stage relocates the robot (0 disables it). It breaks the loops between viewpoints whose gain
   /// never materialises, e.g. space that only a detour reveals.
   double progress_timeout_s = 30.0;
-  /// A watchdog escape that finds no global frontier left ends the run as explored out
+  /// A global iteration that finds no global frontier left, progress_timeout_s or more after the
+  /// last observed-coverage gain (always so at a watchdog escape), ends the run as explored out
   /// (`no_candidates`, or the drive home) instead of relocating to the global graph's remaining
   /// candidates: with no frontier in the map, their gain is one the map cannot confirm. Graph
   /// Gain keeps such candidates in explored space (cells outside the hull stay outside whatever
