@@ -200,10 +200,10 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   frontiers.clean(sensor.head<2>());
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
-  // No frontier left anywhere and no coverage gain for a watchdog period (a watchdog escape,
-  // or the local stage out of viewpoints that long after the last gain): explored out.
+  // No frontier left anywhere and no coverage gain for a watchdog period: explored out. A
+  // watchdog escape always meets the second condition (the watchdog fires on it, at this t).
   const bool explored_out = config.loop.end_without_frontiers && frontiers.size() == 0 &&
-                            (escape || t - last_gain_t >= config.loop.progress_timeout_s);
+                            t - last_gain_t >= config.loop.progress_timeout_s;
   std::optional<std::pair<Candidate, std::vector<int>>> relocation;
   if (from >= 0 && escape && !explored_out) {
     // The watchdog fired: the local stage kept choosing viewpoints here whose gain the LiDAR
