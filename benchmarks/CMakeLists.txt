@@ -30,8 +30,8 @@ gg_set_target_properties(gg_bench_scenarios)
 gg_add_benchmark(bench_foundation SOURCES bench_foundation.cpp DEPS gg_bench_scenarios
                  SMOKE_FILTER ClassifyState)
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake)
 
 # The exploration loop: sim speed and per-phase medians over the first simulated minute.
 gg_add_benchmark(bench_explore SOURCES bench_explore.cpp DEPS gg::explore gg::config

@@ -79,7 +79,7 @@ if(GG_BUILD_TOOLS)
 endif()
 
 # The hull and gain modules (OMPL-free) have their own list file.
-include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake)
 
 # explore: the exploration loop (coverage metrics, robot, global graph, the loop). Its sources
 # never include OMPL: the local stage's OMPL objects live behind planners/local_stage.h.

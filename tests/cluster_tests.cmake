@@ -1,0 +1,1 @@
+# Tests of the cluster paths (Slurm job array, GNU parallel shards) on this machine.
