@@ -36,7 +36,6 @@ gg_add_library(io
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common gg::world)
 
-# config is the only module that includes yaml-cpp.
 # bench: campaigns and OMPL's benchmark log format (no OMPL headers: the format is text).
 gg_add_library(bench
   SOURCES bench/campaign.cpp bench/benchmark_log.cpp bench/planner_problem.cpp
@@ -44,6 +43,7 @@ gg_add_library(bench
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common)
 
+# config reads the YAML files with yaml-cpp (campaign, below, reads the run records with it).
 gg_add_library(config
   SOURCES config/yaml_reader.cpp config/world_loader.cpp config/planner_loader.cpp
           config/explore_loader.cpp config/campaign_loader.cpp
@@ -51,6 +51,16 @@ gg_add_library(config
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull gg::explore gg::bench
   PRIVATE_DEPS yaml-cpp)
+
+# campaign: a campaign's runs as separate processes, their records, and the coverage database
+# built from them (src/bench/, above config because it loads each run's exploration config).
+gg_add_library(campaign
+  SOURCES bench/campaign_runner.cpp bench/coverage_logs.cpp bench/spawn_process.cpp
+  INCLUDE_DIRS ${GG_CORE_INCLUDE}
+  PUBLIC_DEPS gg::bench
+  PRIVATE_DEPS gg::config yaml-cpp)
+target_compile_definitions(gg_campaign PRIVATE GG_VERSION="${PROJECT_VERSION}"
+                                               GG_OMPL_VERSION="${ompl_VERSION}")
 
 if(GG_BUILD_TOOLS)
   # The tools' planning iteration, a library of its own so that the tests run what the tool runs.
@@ -60,17 +70,15 @@ if(GG_BUILD_TOOLS)
   gg_set_target_properties(gg_plan_session)
   add_executable(graphgain tools/graphgain_main.cpp tools/world_command.cpp tools/scan_command.cpp
                            tools/plan_command.cpp tools/plan_picture.cpp tools/explore_command.cpp
-                           tools/explore_output.cpp tools/bench_command.cpp
-                           tools/campaign_runner.cpp tools/coverage_logs.cpp tools/spawn_process.cpp
-                           tools/planner_bench_command.cpp)
+                           tools/bench_command.cpp tools/planner_bench_command.cpp)
   target_link_libraries(graphgain PRIVATE gg_plan_session gg::config gg::io gg::sensor
-                                          gg::planners_gain gg::explore gg::bench CLI11::CLI11
+                                          gg::planners_gain gg::explore gg::campaign CLI11::CLI11
                                           yaml-cpp)
   # Where `graphgain explore` finds scripts/plot_exploration: the source tree, or the install.
   target_compile_definitions(graphgain PRIVATE
     GG_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
     GG_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graphgain/scripts"
-    GG_VERSION="${PROJECT_VERSION}" GG_OMPL_VERSION="${ompl_VERSION}")
+    GG_VERSION="${PROJECT_VERSION}")
   install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_exploration ${PROJECT_SOURCE_DIR}/scripts/report
                    ${PROJECT_SOURCE_DIR}/scripts/slurm_campaign.sbatch
           DESTINATION ${CMAKE_INSTALL_DATADIR}/graphgain/scripts)
@@ -86,7 +94,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake)
 gg_add_library(explore
   SOURCES explore/coverage_meter.cpp explore/explore_config.cpp explore/global_graph.cpp
           explore/robot_driver.cpp explore/frontiers.cpp explore/explorer.cpp
-          explore/explorer_run.cpp explore/contact_sensing.cpp
+          explore/explorer_run.cpp explore/contact_sensing.cpp explore/explore_output.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
-  PUBLIC_DEPS gg::map gg::world gg::sensor gg::gain gg::planners_gain
+  PUBLIC_DEPS gg::map gg::world gg::sensor gg::gain gg::planners_gain gg::io
   PRIVATE_DEPS gg_octomap)

@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cstddef>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 
 namespace gg::io {
@@ -184,27 +182,9 @@ void writePng(const std::string& path, const RgbImage& image) {
   }
   appendChunk(&file, "IEND", nullptr, 0);
 
-  // Writing under a temporary name and renaming at the end means a crash or a full disk leaves
-  // at most a stray .tmp file, never a truncated PNG under the final name.
-  const std::string tmp = path + ".tmp";
-  const auto fail = [&](const std::string& what) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    std::string msg = "png: cannot write '" + path + "': " + what;
-    if (err != 0) msg += " (" + std::string(std::strerror(err)) + ")";
-    throw InputError(msg);
-  };
-  errno = 0;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail("cannot open temporary file '" + tmp + "'");
-    out.write(reinterpret_cast<const char*>(file.data()),
-              static_cast<std::streamsize>(file.size()));
-    out.close();
-    if (!out) fail("writing temporary file '" + tmp + "' failed");
-  }
-  errno = 0;
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming '" + tmp + "' failed");
+  // Written under a temporary name and renamed at the end: a crash or a full disk never leaves a
+  // truncated PNG under the final name.
+  writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
 }
 
 }  // namespace gg::io

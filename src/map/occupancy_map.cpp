@@ -11,6 +11,7 @@
 #include "scan_integrator.h"
 #include <octomap/AbstractOcTree.h>
 
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 #include "gg/map/ground_level.h"
 
@@ -325,33 +326,28 @@ KnownVolume OccupancyMap::knownVolume(const Aabb& world_box) const {
 bool writeOctreeFile(const octomap::OcTree& tree, const Vec3& frame_origin,
                      const std::string& path) {
   namespace fs = std::filesystem;
-  const std::string tmp = path + ".tmp";
   const std::string frame = path + ".frame.yaml";
   const bool world_frame = frame_origin.isZero();
   std::error_code ec;
-  if (!tree.writeBinaryConst(tmp)) {
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write the octree (check the folder and free space)");
-  }
   if (world_frame) {
     fs::remove(frame, ec);
   } else {
-    const std::string frame_tmp = frame + ".tmp";
-    {
-      std::ofstream f(frame_tmp);
+    writeStreamAtomic(frame, [&](std::ostream& f) {
       f.precision(17);
       f << "# " << fs::path(path).filename().string()
         << " is in a local frame (OctoMap's keys cannot hold these world coordinates):\n"
         << "# add frame_origin to its coordinates to get world coordinates.\n"
         << "frame_origin: [" << frame_origin.x() << ", " << frame_origin.y() << ", "
         << frame_origin.z() << "]\n";
-      if (!f.flush()) throw InputError(frame + ": cannot write the frame file");
-    }
-    fs::rename(frame_tmp, frame, ec);
-    if (ec) throw InputError(frame + ": cannot rename into place: " + ec.message());
+    });
   }
-  fs::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot rename into place: " + ec.message());
+  try {
+    commitFileAtomic(path, [&](const std::string& tmp) { return tree.writeBinaryConst(tmp); });
+  } catch (const InputError&) {
+    // A frame file without its octree would describe a file that is not there.
+    if (!world_frame) fs::remove(frame, ec);
+    throw;
+  }
   return world_frame;
 }
 

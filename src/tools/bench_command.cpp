@@ -8,12 +8,12 @@
 #include <map>
 #include <memory>
 
-#include "campaign_runner.h"
 #include "commands.h"
-#include "coverage_logs.h"
 #include "planner_bench_command.h"
 #include <unistd.h>
 
+#include "gg/bench/campaign_runner.h"
+#include "gg/bench/coverage_logs.h"
 #include "gg/common/error.h"
 #include "gg/config/campaign_loader.h"
 
@@ -37,8 +37,8 @@ std::string selfExecutable() {
 // Logs and database of everything recorded under `roots`, with a line per missing run.
 int writeDatabase(const bench::Campaign& c, const std::vector<std::string>& roots,
                   const std::string& out, bool missing_is_error) {
-  const CoverageLogs logs = buildCoverageLogs(c, roots);
-  writeCoverageDatabase(logs, out);
+  const bench::CoverageLogs logs = bench::buildCoverageLogs(c, roots);
+  bench::writeCoverageDatabase(logs, out);
   std::size_t recorded = 0;
   for (const auto& e : logs.experiments) {
     for (const auto& p : e.planners) recorded += p.runs.size();
@@ -128,13 +128,13 @@ Command addBenchCommand(CLI::App& app) {
         c.name.c_str(), c.runs().size(), c.configs.size(), c.methods.size(), c.seeds.size(),
         shard.index, shard.count, o->jobs);
     std::fflush(stdout);
-    CampaignRunner runner(c, o->out, selfExecutable());
+    bench::CampaignRunner runner(c, o->out, selfExecutable());
     g_bench_stop = 0;
     auto old_int = std::signal(SIGINT, onBenchSignal);
     auto old_term = std::signal(SIGTERM, onBenchSignal);
-    const CampaignSummary s = runner.run(o->jobs, shard, g_bench_stop, [](const std::string& l) {
-      std::fprintf(stderr, "graphgain bench: %s\n", l.c_str());
-    });
+    const bench::CampaignSummary s = runner.run(
+        o->jobs, shard, g_bench_stop,
+        [](const std::string& l) { std::fprintf(stderr, "graphgain bench: %s\n", l.c_str()); });
     std::signal(SIGINT, old_int);
     std::signal(SIGTERM, old_term);
     std::printf("runs:         %d of shard %d/%d: %d recorded before, %d now (%d failed)\n",

@@ -8,13 +8,14 @@
 #include <sstream>
 
 #include "commands.h"
-#include "explore_output.h"
 #include <ompl/util/Console.h>
 #include <unistd.h>
 
 #include "gg/bench/planner_problem.h"
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 #include "gg/config/explore_loader.h"
+#include "gg/explore/explore_output.h"
 #include "gg/explore/explorer.h"
 #include "gg/gain/gain_config.h"
 
@@ -158,8 +159,9 @@ Command addExploreCommand(CLI::App& app) {
     // Problems of an earlier run in this folder would mix with this run's.
     fs::remove_all(out / "problems", ec);
     fs::create_directories(out / "top");
-    writeFileAtomic((out / "top" / "raster.json").string(), rasterJson(truth));
-    io::writePng((out / "top" / "truth.png").string(), truthRaster(truth, explorer.floor()));
+    writeFileAtomic((out / "top" / "raster.json").string(), explore::rasterJson(truth));
+    io::writePng((out / "top" / "truth.png").string(),
+                 explore::truthRaster(truth, explorer.floor()));
 
     const std::string method = gain::toString(c.gain.method);
     const bool tty = isatty(fileno(stderr)) != 0;
@@ -178,16 +180,16 @@ Command addExploreCommand(CLI::App& app) {
     hooks.snapshot = [&](const explore::SnapshotView& v) {
       char name[32];
       std::snprintf(name, sizeof(name), "iter_%05d", v.record.iteration);
-      writeSnapshot((out / "snapshots" / name).string(), v, truth, explorer.floor(), c.robot,
-                    method);
+      explore::writeSnapshot((out / "snapshots" / name).string(), v, truth, explorer.floor(),
+                             c.robot, method);
     };
-    const std::string config_text = readFileBytes(o->config);
+    const std::string config_text = explore::readFileBytes(o->config);
     hooks.wants_problem = [problems](int i) { return problems.wants(i); };
     hooks.problem = [&](const explore::ProblemView& v) {
       bench::PlannerProblem p;
       p.world = truth.name();
       p.config_file = o->config;
-      p.config_hash = fnv1a(config_text);
+      p.config_hash = explore::fnv1a(config_text);
       p.method = method;
       p.seed = c.seed;
       p.iteration = v.record.iteration;
@@ -220,7 +222,7 @@ Command addExploreCommand(CLI::App& app) {
     std::signal(SIGTERM, old_term);
     if (tty) std::fprintf(stderr, "\n");
 
-    RunInfo info;
+    explore::RunInfo info;
     info.method = method;
     info.world = truth.name();
     info.config_file = o->config;
@@ -229,16 +231,16 @@ Command addExploreCommand(CLI::App& app) {
     std::string run_key =
         method + "|" + std::to_string(c.seed) + "|" + std::to_string(c.loop.max_sim_time_s);
     for (const auto& [key, value] : settings) run_key += "|" + key + "=" + value;
-    info.config_hash = fnv1a(run_key, fnv1a(config_text));
-    writeFileAtomic((out / "coverage.csv").string(), coverageCsv(r));
-    writeFileAtomic((out / "trajectory.csv").string(), trajectoryCsv(r));
-    writeFileAtomic((out / "iterations.csv").string(), iterationsCsv(r));
-    writeFileAtomic((out / "phase_times.csv").string(), phaseTimesCsv(r));
+    info.config_hash = explore::fnv1a(run_key, explore::fnv1a(config_text));
+    writeFileAtomic((out / "coverage.csv").string(), explore::coverageCsv(r));
+    writeFileAtomic((out / "trajectory.csv").string(), explore::trajectoryCsv(r));
+    writeFileAtomic((out / "iterations.csv").string(), explore::iterationsCsv(r));
+    writeFileAtomic((out / "phase_times.csv").string(), explore::phaseTimesCsv(r));
     explorer.map().writeBinary((out / "map.bt").string());
     io::writePng((out / "top" / "map.png").string(),
-                 mapRaster(truth, explorer.floor(), explorer.map(), c.robot));
+                 explore::mapRaster(truth, explorer.floor(), explorer.map(), c.robot));
     // metrics.json last: its presence says every other file is complete.
-    writeFileAtomic((out / "metrics.json").string(), metricsJson(r, info, c));
+    writeFileAtomic((out / "metrics.json").string(), explore::metricsJson(r, info, c));
     if (!o->no_pictures) drawPictures(out.string());
 
     std::printf("world:        %s (%s), method %s, seed %u\n", truth.name().c_str(),

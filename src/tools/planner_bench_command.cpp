@@ -5,12 +5,13 @@
 #include <map>
 
 #include "commands.h"
-#include "coverage_logs.h"
-#include "explore_output.h"
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "gg/bench/coverage_logs.h"
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
+#include "gg/explore/explore_output.h"
 #include "gg/config/explore_loader.h"
 #include "gg/config/planner_bench_loader.h"
 #include "gg/planners/problem_benchmark.h"
@@ -39,7 +40,9 @@ int runPlannerBench(const PlannerBenchOptions& o) {
   }
   // The settings of every problem: the explore config it was saved with, found by file hash.
   std::map<std::uint64_t, std::string> configs;
-  for (const std::string& e : c.explore_configs) configs.emplace(fnv1a(readFileBytes(e)), e);
+  for (const std::string& e : c.explore_configs) {
+    configs.emplace(explore::fnv1a(explore::readFileBytes(e)), e);
+  }
   const std::vector<std::string> dirs = config::findPlannerProblems(c.problems);
   // Every problem is read before any runs, so that a broken one fails fast.
   std::vector<bench::PlannerProblem> problems;
@@ -98,7 +101,7 @@ int runPlannerBench(const PlannerBenchOptions& o) {
     in.local.hull = ec.hull;
     in.robot_radius = ec.robot.footprintRadius();
     in.bench = c;
-    in.version = benchmarkVersion();
+    in.version = bench::benchmarkVersion();
     const planners::ProblemBenchmarkResult r = planners::benchmarkProblem(in);
     if (r.planners == 0) {
       std::fprintf(stderr, "graphgain bench: [%zu/%zu] %s: no planner applies, skipped\n", i + 1,
@@ -116,7 +119,7 @@ int runPlannerBench(const PlannerBenchOptions& o) {
     throw InputError("no problem could be benchmarked (none has a planner that applies)");
   }
   const std::string db = (out / "runtime.db").string();
-  runBenchmarkStatistics(logs, db, (out / "runtime_db.log").string());
+  bench::runBenchmarkStatistics(logs, db, (out / "runtime_db.log").string());
   std::printf("problems:     %d benchmarked now, %d recorded before\n", ran, skipped);
   std::printf("database:     %s (%zu logs in %s)\n", db.c_str(), logs.size(),
               log_dir.string().c_str());

@@ -1,4 +1,4 @@
-#include "explore_output.h"
+#include "gg/explore/explore_output.h"
 
 #include <algorithm>
 #include <charconv>
@@ -9,9 +9,10 @@
 #include <optional>
 #include <sstream>
 
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 
-namespace gg::tools {
+namespace gg::explore {
 
 namespace fs = std::filesystem;
 
@@ -76,26 +77,6 @@ std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
     h *= 1099511628211ull;
   }
   return h;
-}
-
-void writeFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << content;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path + ": cannot write the file");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot rename into place: " + ec.message());
-  }
 }
 
 std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
@@ -318,4 +299,4 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& v,
   io::writePng(path("map.png"), mapRaster(truth, floor, v.map, robot));
 }
 
-}  // namespace gg::tools
+}  // namespace gg::explore

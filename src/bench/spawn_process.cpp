@@ -6,7 +6,7 @@
 
 extern char** environ;
 
-namespace gg::tools {
+namespace gg::bench {
 
 pid_t spawnProcess(std::vector<std::string> args, const std::string& log_path) {
   std::vector<char*> argv;
@@ -24,4 +24,4 @@ pid_t spawnProcess(std::vector<std::string> args, const std::string& log_path) {
   return rc == 0 ? pid : -1;
 }
 
-}  // namespace gg::tools
+}  // namespace gg::bench

@@ -1,5 +1,5 @@
-#ifndef GG_TOOLS_EXPLORE_OUTPUT_H_
-#define GG_TOOLS_EXPLORE_OUTPUT_H_
+#ifndef GG_EXPLORE_EXPLORE_OUTPUT_H_
+#define GG_EXPLORE_EXPLORE_OUTPUT_H_
 
 #include <cstdint>
 #include <string>
@@ -7,7 +7,7 @@
 #include "gg/explore/explorer.h"
 #include "gg/io/png_writer.h"
 
-namespace gg::tools {
+namespace gg::explore {
 
 /// What identifies a run in metrics.json.
 struct RunInfo {
@@ -24,10 +24,6 @@ std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665
 
 /// The bytes of a file (empty when it cannot be read): what the config hash is taken over.
 std::string readFileBytes(const std::string& path);
-
-/// Writes `content` to `path` through a temporary name and a rename, so an interrupted or
-/// failed write never leaves a file that looks complete. @throws InputError naming the path.
-void writeFileAtomic(const std::string& path, const std::string& content);
 
 /// metrics.json: every figure outside "wall" is deterministic for a config and seed.
 std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
@@ -51,6 +47,6 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& view,
                    const world::GroundTruth& truth, const world::FloorAnalysis& floor,
                    const map::RobotConfig& robot, const std::string& method);
 
-}  // namespace gg::tools
+}  // namespace gg::explore
 
-#endif  // GG_TOOLS_EXPLORE_OUTPUT_H_
+#endif  // GG_EXPLORE_EXPLORE_OUTPUT_H_

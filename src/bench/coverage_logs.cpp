@@ -1,4 +1,4 @@
-#include "coverage_logs.h"
+#include "gg/bench/coverage_logs.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -8,16 +8,17 @@
 #include <map>
 #include <sstream>
 
-#include "campaign_runner.h"
 #include "spawn_process.h"
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include "gg/bench/campaign_runner.h"
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 #include "gg/config/explore_loader.h"
 
-namespace gg::tools {
+namespace gg::bench {
 
 namespace fs = std::filesystem;
 
@@ -62,14 +63,14 @@ std::string cpuInfo() {
 // A number of metrics.json (null: the empty value, SQL NULL).
 std::string real(const YAML::Node& n) {
   if (!n || n.IsNull()) return "";
-  return bench::formatReal(n.as<double>());
+  return formatReal(n.as<double>());
 }
 std::string integer(const YAML::Node& n) {
   if (!n || n.IsNull()) return "";
   return std::to_string(n.as<long long>());
 }
 
-void addMetrics(const std::string& dir, bench::LogRun& run) {
+void addMetrics(const std::string& dir, LogRun& run) {
   const fs::path p = fs::path(dir) / "metrics.json";
   if (!fs::exists(p)) return;
   YAML::Node m;
@@ -103,7 +104,7 @@ void addMetrics(const std::string& dir, bench::LogRun& run) {
   v["shadow_gain_time REAL"] = real(w["shadow_gain_ms"]["mean"]);
 }
 
-void addProgress(const std::string& dir, double period, bench::LogRun& run) {
+void addProgress(const std::string& dir, double period, LogRun& run) {
   std::ifstream in(fs::path(dir) / "coverage.csv");
   if (!in) return;
   std::string line;
@@ -140,8 +141,8 @@ void addProgress(const std::string& dir, double period, bench::LogRun& run) {
 }
 
 // Whether every value of the sweep axis `key` is a number (a REAL parameter; else TEXT).
-bool sweepIsNumeric(const bench::Campaign& c, const std::string& key) {
-  for (const bench::SweepAxis& a : c.sweep) {
+bool sweepIsNumeric(const Campaign& c, const std::string& key) {
+  for (const SweepAxis& a : c.sweep) {
     if (a.key != key) continue;
     for (const std::string& v : a.values) {
       char* end = nullptr;
@@ -158,14 +159,13 @@ std::string benchmarkVersion() {
   return std::string("graphgain-") + GG_VERSION + "_ompl-" + GG_OMPL_VERSION;
 }
 
-CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
-                               const std::vector<std::string>& roots) {
+CoverageLogs buildCoverageLogs(const Campaign& campaign, const std::vector<std::string>& roots) {
   CoverageLogs out;
-  const std::vector<bench::CampaignRun> runs = campaign.runs();
-  for (const bench::CampaignExperiment& x : campaign.experiments()) {
+  const std::vector<CampaignRun> runs = campaign.runs();
+  for (const CampaignExperiment& x : campaign.experiments()) {
     const std::string& config = campaign.configs[x.config];
     const config::ExploreFile f = config::loadExploreFile(config, x.settings);
-    bench::LogExperiment e;
+    LogExperiment e;
     e.name = x.name;
     // The sweep's values: Planner Arena's problem parameters (columns after the fixed ones).
     for (const auto& [key, value] : x.settings) {
@@ -176,12 +176,12 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
       e.parameters[name + (sweepIsNumeric(campaign, key) ? " REAL" : " TEXT")] = value;
     }
     const double sim_cap = campaign.max_sim_time_s.value_or(f.config.loop.max_sim_time_s);
-    e.parameters["map_resolution REAL"] = bench::formatReal(f.config.map.resolution);
-    e.parameters["window_half_x REAL"] = bench::formatReal(f.config.gain.window_half_extent_m.x());
-    e.parameters["robot_radius REAL"] = bench::formatReal(f.config.robot.footprintRadius());
-    e.parameters["sensor_range REAL"] = bench::formatReal(f.config.sensor.max_range);
-    e.parameters["max_speed REAL"] = bench::formatReal(f.config.loop.max_speed_mps);
-    e.parameters["max_sim_time REAL"] = bench::formatReal(sim_cap);
+    e.parameters["map_resolution REAL"] = formatReal(f.config.map.resolution);
+    e.parameters["window_half_x REAL"] = formatReal(f.config.gain.window_half_extent_m.x());
+    e.parameters["robot_radius REAL"] = formatReal(f.config.robot.footprintRadius());
+    e.parameters["sensor_range REAL"] = formatReal(f.config.sensor.max_range);
+    e.parameters["max_speed REAL"] = formatReal(f.config.loop.max_speed_mps);
+    e.parameters["max_sim_time REAL"] = formatReal(sim_cap);
     e.host = hostName();
     e.date = nowUtc();
     e.setup = "graphgain exploration campaign '" + campaign.name + "'\nconfig: " + config +
@@ -192,13 +192,13 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
     e.max_mem_mb = 0.0;
     e.run_count = static_cast<int>(campaign.seeds.size());
     for (const std::string& method : campaign.methods) {
-      bench::LogPlanner p;
+      LogPlanner p;
       p.name = plannerName(method);
       p.common["gain.method"] = method;
       p.common["campaign"] = campaign.name;
       p.common["shadow_gain"] = campaign.shadow_gain ? "1" : "0";
       p.has_progress = true;
-      for (const bench::CampaignRun& r : runs) {
+      for (const CampaignRun& r : runs) {
         if (r.world != x.name || r.method != method) continue;
         std::optional<RunRecord> rec;
         std::string dir;
@@ -211,11 +211,11 @@ CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
           out.missing.push_back(r.id());
           continue;
         }
-        bench::LogRun run;
+        LogRun run;
         run.values["status ENUM"] = std::to_string(static_cast<int>(rec->status));
-        run.values["solved BOOLEAN"] = rec->status == bench::RunStatus::kExact ? "1" : "0";
-        run.values["time REAL"] = bench::formatReal(rec->wall_s);
-        run.values["memory REAL"] = bench::formatReal(rec->max_rss_mb);
+        run.values["solved BOOLEAN"] = rec->status == RunStatus::kExact ? "1" : "0";
+        run.values["time REAL"] = formatReal(rec->wall_s);
+        run.values["memory REAL"] = formatReal(rec->max_rss_mb);
         run.values["seed INTEGER"] = std::to_string(r.seed);
         addMetrics(dir, run);
         addProgress(dir, campaign.progress_period_s, run);
@@ -233,15 +233,10 @@ void writeCoverageDatabase(const CoverageLogs& logs, const std::string& out) {
   const fs::path dir = fs::path(out) / "logs";
   fs::create_directories(dir);
   std::vector<std::string> files;
-  for (const bench::LogExperiment& e : logs.experiments) {
+  for (const LogExperiment& e : logs.experiments) {
     const fs::path p = dir / (e.name + ".log");
-    const fs::path tmp = dir / (e.name + ".log.tmp");
-    {
-      std::ofstream f(tmp);
-      writeBenchmarkLog(f, benchmarkVersion(), e);
-      if (!f) throw InputError(tmp.string() + ": cannot be written");
-    }
-    fs::rename(tmp, p);
+    writeStreamAtomic(p.string(),
+                      [&](std::ostream& f) { writeBenchmarkLog(f, benchmarkVersion(), e); });
     files.push_back(p.string());
   }
   runBenchmarkStatistics(files, (fs::path(out) / "coverage.db").string(),
@@ -256,22 +251,26 @@ void runBenchmarkStatistics(const std::vector<std::string>& logs, const std::str
                      " not found (Debian package ompl-demos; scripts/setup installs it); the logs "
                      "are kept");
   }
-  const std::string tmp_db = db + ".tmp";
-  fs::remove(tmp_db);
-  // Debian's interpreter: the script's own shebang, whatever python3 comes first on PATH.
-  std::vector<std::string> args{"/usr/bin/python3", script, "-d", tmp_db};
-  args.insert(args.end(), logs.begin(), logs.end());
-  const pid_t pid = spawnProcess(std::move(args), script_log);
-  const bool started = pid > 0;
-  int status = -1;
-  if (started) waitpid(pid, &status, 0);
-  const bool ok = started && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!ok || !fs::exists(tmp_db)) {
-    fs::remove(tmp_db);
+  // The database is written under a temporary name and renamed only when the script succeeded,
+  // so a failed run never leaves a database that looks complete.
+  bool ok = false;
+  try {
+    commitFileAtomic(db, [&](const std::string& tmp_db) {
+      fs::remove(tmp_db);
+      // Debian's interpreter: the script's own shebang, whatever python3 comes first on PATH.
+      std::vector<std::string> args{"/usr/bin/python3", script, "-d", tmp_db};
+      args.insert(args.end(), logs.begin(), logs.end());
+      const pid_t pid = spawnProcess(std::move(args), script_log);
+      int status = -1;
+      if (pid > 0) waitpid(pid, &status, 0);
+      ok = pid > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(tmp_db);
+      return ok;
+    });
+  } catch (const InputError&) {
+    if (ok) throw;  // The script succeeded; the rename failed and the error says why.
     throw InputError("ompl_benchmark_statistics failed (see " + script_log +
                      "); the logs are kept");
   }
-  fs::rename(tmp_db, db);
 }
 
-}  // namespace gg::tools
+}  // namespace gg::bench

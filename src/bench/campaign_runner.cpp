@@ -1,4 +1,4 @@
-#include "campaign_runner.h"
+#include "gg/bench/campaign_runner.h"
 
 #include <chrono>
 #include <csignal>
@@ -14,9 +14,10 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 
-namespace gg::tools {
+namespace gg::bench {
 
 namespace fs = std::filesystem;
 
@@ -26,7 +27,7 @@ std::optional<RunRecord> readRunRecord(const std::string& dir) {
   try {
     const YAML::Node n = YAML::LoadFile(p.string());
     RunRecord r;
-    const auto status = bench::parseRunStatus(n["status"].as<std::string>());
+    const auto status = parseRunStatus(n["status"].as<std::string>());
     if (!status) throw InputError("unknown status");
     r.status = *status;
     r.exit_code = n["exit_code"].as<int>();
@@ -41,17 +42,13 @@ std::optional<RunRecord> readRunRecord(const std::string& dir) {
 
 void writeRunRecord(const std::string& dir, const RunRecord& r) {
   const fs::path p = fs::path(dir) / "status.yaml";
-  const fs::path tmp = fs::path(dir) / "status.yaml.tmp";
-  {
-    std::ofstream out(tmp);
-    out << "status: " << bench::toString(r.status) << "\n"
+  writeStreamAtomic(p.string(), [&](std::ostream& out) {
+    out << "status: " << toString(r.status) << "\n"
         << "exit_code: " << r.exit_code << "\n"
         << "signal: " << r.signal << "\n"
-        << "wall_s: " << bench::formatReal(r.wall_s) << "\n"
-        << "max_rss_mb: " << bench::formatReal(r.max_rss_mb) << "\n";
-    if (!out) throw InputError(tmp.string() + ": cannot be written");
-  }
-  fs::rename(tmp, p);
+        << "wall_s: " << formatReal(r.wall_s) << "\n"
+        << "max_rss_mb: " << formatReal(r.max_rss_mb) << "\n";
+  });
 }
 
 namespace {
@@ -69,19 +66,19 @@ struct Child {
 };
 
 // An exploration that ended by itself: explored out counts as the exact solution.
-bench::RunStatus statusOfFinishedRun(const std::string& dir) {
+RunStatus statusOfFinishedRun(const std::string& dir) {
   try {
     const YAML::Node m = YAML::LoadFile((fs::path(dir) / "metrics.json").string());
     const std::string why = m["termination_reason"].as<std::string>();
-    if (!m["completed"].as<bool>()) return bench::RunStatus::kAbort;
-    if (why == "no_candidates" || why == "returned_home") return bench::RunStatus::kExact;
-    return bench::RunStatus::kApproximate;
+    if (!m["completed"].as<bool>()) return RunStatus::kAbort;
+    if (why == "no_candidates" || why == "returned_home") return RunStatus::kExact;
+    return RunStatus::kApproximate;
   } catch (const std::exception&) {
-    return bench::RunStatus::kCrash;  // exit 0 without readable metrics
+    return RunStatus::kCrash;  // exit 0 without readable metrics
   }
 }
 
-pid_t spawnExplore(const std::string& exe, const bench::Campaign& c, const bench::CampaignRun& r,
+pid_t spawnExplore(const std::string& exe, const Campaign& c, const CampaignRun& r,
                    const std::string& dir) {
   std::vector<std::string> args{exe,      "explore", "--config",     r.config,
                                 "--gain", r.method,  "--seed",       std::to_string(r.seed),
@@ -97,7 +94,7 @@ pid_t spawnExplore(const std::string& exe, const bench::Campaign& c, const bench
   }
   if (c.max_sim_time_s) {
     args.push_back("--max-sim-time");
-    args.push_back(bench::formatReal(*c.max_sim_time_s));
+    args.push_back(formatReal(*c.max_sim_time_s));
   }
   const pid_t pid = spawnProcess(std::move(args), (fs::path(dir) / "explore.log").string());
   if (pid < 0) throw InputError("cannot start '" + exe + "' for run " + r.id());
@@ -106,15 +103,13 @@ pid_t spawnExplore(const std::string& exe, const bench::Campaign& c, const bench
 
 }  // namespace
 
-CampaignRunner::CampaignRunner(bench::Campaign campaign, std::string out_dir,
-                               std::string executable)
+CampaignRunner::CampaignRunner(Campaign campaign, std::string out_dir, std::string executable)
     : campaign_(std::move(campaign)), out_(std::move(out_dir)), exe_(std::move(executable)) {}
 
-CampaignSummary CampaignRunner::run(int jobs, const bench::Shard& shard,
-                                    const std::atomic<int>& stop,
+CampaignSummary CampaignRunner::run(int jobs, const Shard& shard, const std::atomic<int>& stop,
                                     const std::function<void(const std::string&)>& progress) {
   CampaignSummary sum;
-  const std::vector<bench::CampaignRun> runs = campaign_.runs();
+  const std::vector<CampaignRun> runs = campaign_.runs();
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!shard.owns(k)) continue;
@@ -181,32 +176,32 @@ CampaignSummary CampaignRunner::run(int jobs, const bench::Shard& shard,
     if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
     if (c.timed_out) {
-      r.status = bench::RunStatus::kTimeout;
+      r.status = RunStatus::kTimeout;
     } else if (stop.load() != 0 && (r.exit_code >= 128 || r.signal != 0)) {
-      r.status = bench::RunStatus::kAbort;
+      r.status = RunStatus::kAbort;
     } else if (r.signal != 0) {
-      r.status = bench::RunStatus::kCrash;
+      r.status = RunStatus::kCrash;
     } else if (r.exit_code == 0) {
       r.status = statusOfFinishedRun(c.dir);
     } else if (r.exit_code == 2) {
-      r.status = bench::RunStatus::kInvalidStart;
+      r.status = RunStatus::kInvalidStart;
     } else {
-      r.status = bench::RunStatus::kCrash;
+      r.status = RunStatus::kCrash;
     }
-    if (r.status == bench::RunStatus::kAbort) {
+    if (r.status == RunStatus::kAbort) {
       sum.interrupted = true;
       continue;  // not recorded: it runs again when the campaign resumes
     }
     writeRunRecord(c.dir, r);
     ++sum.ran;
     ++done;
-    if (r.status != bench::RunStatus::kExact && r.status != bench::RunStatus::kApproximate) {
+    if (r.status != RunStatus::kExact && r.status != RunStatus::kApproximate) {
       ++sum.failed;
     }
     if (progress) {
       char line[256];
       std::snprintf(line, sizeof line, "[%d/%d] %s: %s (%.1f s)", done, sum.owned,
-                    runs[c.run].id().c_str(), bench::toString(r.status), r.wall_s);
+                    runs[c.run].id().c_str(), toString(r.status), r.wall_s);
       progress(line);
     }
   }
@@ -214,4 +209,4 @@ CampaignSummary CampaignRunner::run(int jobs, const bench::Shard& shard,
   return sum;
 }
 
-}  // namespace gg::tools
+}  // namespace gg::bench

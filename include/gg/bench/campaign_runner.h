@@ -1,5 +1,5 @@
-#ifndef GG_TOOLS_CAMPAIGN_RUNNER_H_
-#define GG_TOOLS_CAMPAIGN_RUNNER_H_
+#ifndef GG_BENCH_CAMPAIGN_RUNNER_H_
+#define GG_BENCH_CAMPAIGN_RUNNER_H_
 
 #include <atomic>
 #include <functional>
@@ -9,11 +9,11 @@
 #include "gg/bench/benchmark_log.h"
 #include "gg/bench/campaign.h"
 
-namespace gg::tools {
+namespace gg::bench {
 
 /// How one run of a campaign ended (`status.yaml` in its directory, written when it ended).
 struct RunRecord {
-  bench::RunStatus status = bench::RunStatus::kUnknown;
+  RunStatus status = RunStatus::kUnknown;
   int exit_code = -1;   ///< The process's exit status (-1: killed by a signal).
   int signal = 0;       ///< The signal that ended it, 0 if none.
   double wall_s = 0.0;  ///< Wall-clock time of the process.
@@ -43,18 +43,18 @@ struct CampaignSummary {
 class CampaignRunner {
  public:
   /// @param[in] executable the graphgain binary that runs `explore`.
-  CampaignRunner(bench::Campaign campaign, std::string out_dir, std::string executable);
+  CampaignRunner(Campaign campaign, std::string out_dir, std::string executable);
 
   /// Runs the shard's unrecorded runs. `progress` receives one line per finished run.
-  CampaignSummary run(int jobs, const bench::Shard& shard, const std::atomic<int>& stop,
+  CampaignSummary run(int jobs, const Shard& shard, const std::atomic<int>& stop,
                       const std::function<void(const std::string&)>& progress);
 
  private:
-  bench::Campaign campaign_;
+  Campaign campaign_;
   std::string out_;
   std::string exe_;
 };
 
-}  // namespace gg::tools
+}  // namespace gg::bench
 
-#endif  // GG_TOOLS_CAMPAIGN_RUNNER_H_
+#endif  // GG_BENCH_CAMPAIGN_RUNNER_H_

@@ -1,5 +1,5 @@
-#ifndef GG_TOOLS_COVERAGE_LOGS_H_
-#define GG_TOOLS_COVERAGE_LOGS_H_
+#ifndef GG_BENCH_COVERAGE_LOGS_H_
+#define GG_BENCH_COVERAGE_LOGS_H_
 
 #include <string>
 #include <vector>
@@ -7,12 +7,12 @@
 #include "gg/bench/benchmark_log.h"
 #include "gg/bench/campaign.h"
 
-namespace gg::tools {
+namespace gg::bench {
 
 /// The coverage benchmark of a campaign in OMPL's log form: one experiment per world, one
 /// planner per method, one run per seed.
 struct CoverageLogs {
-  std::vector<bench::LogExperiment> experiments;
+  std::vector<LogExperiment> experiments;
   std::vector<std::string> missing;  ///< Run ids without a record in any root.
 };
 
@@ -24,8 +24,7 @@ struct CoverageLogs {
 /// campaign.progress_period_s. Wall-clock figures are the `time`, `memory`, `sim_speed` and
 /// `*_time` (ms per iteration) columns; everything else is deterministic.
 /// @throws InputError for a corrupt record or metrics file.
-CoverageLogs buildCoverageLogs(const bench::Campaign& campaign,
-                               const std::vector<std::string>& roots);
+CoverageLogs buildCoverageLogs(const Campaign& campaign, const std::vector<std::string>& roots);
 
 /// Writes `<out>/logs/<world>.log` for every experiment (temporary name + rename) and builds
 /// `<out>/coverage.db` from them with Debian's `ompl_benchmark_statistics` (ompl-demos) into a
@@ -42,6 +41,6 @@ void runBenchmarkStatistics(const std::vector<std::string>& logs, const std::str
 /// The first line's version: graphgain's and the OMPL package's, one word.
 std::string benchmarkVersion();
 
-}  // namespace gg::tools
+}  // namespace gg::bench
 
-#endif  // GG_TOOLS_COVERAGE_LOGS_H_
+#endif  // GG_BENCH_COVERAGE_LOGS_H_
