@@ -84,6 +84,7 @@ void BM_ExplorationRRGAttempts(benchmark::State& state) {
   const bench::MapSnapshot& s = bench::MapSnapshot::get();
   auto si = makeSpace(s);
   planners::ExplorationRRG planner(si);
+  planner.setMode(planners::ExplorationRRG::Mode::kExploration);
   planner.setRanker(std::make_shared<NoGainRanker>());
   planner.setMaxNewNodes(5000);  // run for the whole time budget
   planner.setMinNewNodesWithGain(5000);
@@ -103,7 +104,7 @@ void BM_OmplRRTAttempts(benchmark::State& state) {
   const bench::MapSnapshot& s = bench::MapSnapshot::get();
   auto si = makeSpace(s);
   ompl::geometric::RRT planner(si);
-  planner.setRange(1.0);  // DSVP's maximal extension, as ExplorationRRG uses
+  planner.setRange(planners::kDsvpMaxExtension);  // as ExplorationRRG extends
   planner.setGoalBias(0.0);
   planner.setProblemDefinition(makeProblem(si, s.sensor));
   planner.setup();

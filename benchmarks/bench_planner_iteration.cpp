@@ -3,7 +3,8 @@
 // configs/worlds/indoor_corridors.yaml --gain graph`: two LiDAR scans at the start, footprint
 // knowledge, DSVP's floor assumption) and the shared map snapshot (scans from 20 poses within
 // 6 m of the start) with a 6 m window that the graph fills: a saturated window.
-// The argument is saturation_attempts (100000 leaves only DSVP's guard of 1000 x (nodes + 1)).
+// The argument is saturation_attempts (100000 leaves only DSVP's guard,
+// kDsvpAttemptGuardFactor x (nodes + 1) attempts).
 // Counters: graph nodes, failure records, failed attempts, the chosen node's Graph Gain and
 // score, and its Unknown Gain (visible unknown volume, independent of the hull) as a quality
 // check. Build RelWithDebInfo or Release; never benchmark Debug builds.
@@ -89,6 +90,7 @@ void runIteration(benchmark::State& state, const map::OccupancyMap& map,
   unknown_config.method = gain::GainMethod::kUnknown;
   const auto unknown = gain::makeGainEvaluator(map, unknown_config);
   planners::ExplorationRRG planner(si);
+  planner.setMode(planners::ExplorationRRG::Mode::kExploration);
   planner.setRanker(ranker);
   planner.setSaturationAttempts(static_cast<unsigned>(state.range(0)));
   planner.setWindowHalfX(window_half);

@@ -58,6 +58,8 @@ ExplorationRRG::ExplorationRRG(const ob::SpaceInformationPtr& si)
                      &ExplorationRRG::getMergeFailures, "0,1");
   declareParam<double>("carried_vch_margin", this, &ExplorationRRG::setCarriedVchMargin,
                        &ExplorationRRG::getCarriedVchMargin, "0.:0.5:20.");
+  declareParam<std::string>("mode", this, &ExplorationRRG::setModeName,
+                            &ExplorationRRG::getModeName, "goal,exploration");
 
   // Read from another thread by Benchmark's progress sampling, hence atomics.
   addPlannerProgressProperty("iterations INTEGER",
@@ -122,6 +124,21 @@ void ExplorationRRG::setCarriedVchMargin(double v) {
   carried_vch_margin_ = v;
 }
 
+void ExplorationRRG::setModeName(const std::string& name) {
+  if (name == "goal") {
+    mode_ = Mode::kGoal;
+  } else if (name == "exploration") {
+    mode_ = Mode::kExploration;
+  } else {
+    throw ompl::Exception("ExplorationRRG: parameter mode = '" + name +
+                          "' must be goal or exploration");
+  }
+}
+
+std::string ExplorationRRG::getModeName() const {
+  return mode_ == Mode::kExploration ? "exploration" : "goal";
+}
+
 void ExplorationRRG::validateParameters() const {
   if (max_extension_ > 0.0 && min_extension_ > max_extension_) {
     throw ompl::Exception("ExplorationRRG: min_extension (" + std::to_string(min_extension_) +
@@ -132,8 +149,14 @@ void ExplorationRRG::validateParameters() const {
   }
 }
 
+ompl::RNG& ExplorationRRG::rng() {
+  if (!rng_) rng_.emplace();
+  return *rng_;
+}
+
 void ExplorationRRG::setup() {
   Planner::setup();
+  rng();  // OMPL's global seed is drawn here, in setup order, as a stock planner's at construction
   validateParameters();
   adapter_.emplace(*si_->getStateSpace());
   classifier_ = dynamic_cast<const ClassifyingMotionValidator*>(si_->getMotionValidator().get());
@@ -141,12 +164,13 @@ void ExplorationRRG::setup() {
   // SelfConfig picks a range from the space extent, as RRT does.
   const bool map_mode = classifier_ != nullptr;
   max_ext_ = max_extension_;
-  if (max_ext_ <= 0.0 && map_mode) max_ext_ = 1.0;
+  if (max_ext_ <= 0.0 && map_mode) max_ext_ = kDsvpMaxExtension;
   ompl::tools::SelfConfig sc(si_, getName());
   sc.configurePlannerRange(max_ext_);
-  min_ext_ = min_extension_ > 0.0 ? min_extension_ : (map_mode ? 0.8 : 0.0);
+  min_ext_ = min_extension_ > 0.0 ? min_extension_ : (map_mode ? kDsvpMinExtension : 0.0);
   min_ext_ = std::min(min_ext_, max_ext_);
-  spacing_ = min_vertex_spacing_ > 0.0 ? min_vertex_spacing_ : (map_mode ? 0.8 : 0.0);
+  spacing_ =
+      min_vertex_spacing_ > 0.0 ? min_vertex_spacing_ : (map_mode ? kDsvpMinVertexSpacing : 0.0);
   disc_ = sample_radius_ > 0.0 ? sample_radius_ : std::hypot(window_half_x_, window_half_y_);
   if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node*>(this));
   nn_->setDistanceFunction([this](const Node* a, const Node* b) { return nodeDistance(a, b); });
@@ -161,7 +185,7 @@ double ExplorationRRG::nodeDistance(const Node* a, const Node* b) const {
 double ExplorationRRG::edgeLength(const Node* a, const Node* b) const {
   // Exploration mode: the ranker's metric (3-D distance of the positions); goal mode: the state
   // space's metric, which the goal's distance also uses.
-  if (ranker_) return (a->position - b->position).norm();
+  if (exploring()) return (a->position - b->position).norm();
   return si_->distance(a->state, b->state);
 }
 
@@ -182,6 +206,7 @@ void ExplorationRRG::clearGraph() {
   tree_ = ExplorationTree();
   scores_.clear();
   scored_nodes_ = 0;
+  solution_node_ = -1;
   iterations_ = 0;
   failure_count_ = 0;
   node_count_ = 0;
@@ -221,6 +246,8 @@ void ExplorationRRG::getPlannerData(ob::PlannerData& data) const {
   for (const Node* n : nodes_) {
     if (n->index == 0) {
       data.addStartVertex(ob::PlannerDataVertex(n->state, kNodeTag));
+    } else if (n->index == solution_node_) {
+      data.addGoalVertex(ob::PlannerDataVertex(n->state, kNodeTag));
     } else {
       data.addVertex(ob::PlannerDataVertex(n->state, kNodeTag));
     }

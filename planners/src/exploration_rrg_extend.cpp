@@ -34,19 +34,19 @@ bool ExplorationRRG::insideWindow(const Vec3& p) const {
 }
 
 void ExplorationRRG::sampleInWindow(ob::State* out) {
-  if (!ranker_ || !adapter_->planar()) {
+  if (!exploring() || !adapter_->planar()) {
     sampler_->sampleUniform(out);
     return;
   }
   // Uniform in the disc around the root (DSVP: radius = half the window diagonal), so targets
   // near the window's edge fall outside it and are recorded as beyond-window failures.
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const double r = disc_ * std::sqrt(rng_.uniform01());
-    const double a = rng_.uniformReal(-M_PI, M_PI);
+    const double r = disc_ * std::sqrt(rng().uniform01());
+    const double a = rng().uniformReal(-M_PI, M_PI);
     const Vec3 p(root_position_.x() + r * std::cos(a), root_position_.y() + r * std::sin(a),
                  root_position_.z());
     adapter_->setPosition(out, p);
-    adapter_->setYaw(out, rng_.uniformReal(-M_PI, M_PI));
+    adapter_->setYaw(out, rng().uniformReal(-M_PI, M_PI));
     if (si_->satisfiesBounds(out)) return;
   }
   // A disc mostly outside the space (a small world): the last sample clamped into the bounds.
@@ -85,7 +85,7 @@ void ExplorationRRG::recordFailure(const Vec3& position, PointLabel label, int p
   const ExpansionFailure record{position, label, parent, fraction};
   const std::size_t next = tree_.failures.size();
   const FailureCellFilter::Decision d =
-      merge_failures_ && ranker_
+      merge_failures_ && exploring()
           ? failure_cells_.offer(position.head<2>(), label, next)
           : FailureCellFilter::Decision{FailureCellFilter::Action::kAppend, next};
   switch (d.action) {
@@ -112,7 +112,7 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
   Node* near = nearest(query);
   if (pinned_) query.position.z() = near->position.z();
   const double d = nodeDistance(near, &query);
-  const double min_ext = ranker_ ? min_ext_ : 0.0;
+  const double min_ext = exploring() ? min_ext_ : 0.0;
   if (d < std::max(min_ext, 1e-9)) return Extension::kSkipped;
   // Steer: at most max_extension toward the sample with the space's own interpolation (in x, y
   // on the terrain for the planar exploration graph).
@@ -122,7 +122,7 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
     target.z() = near->position.z();
     adapter_->setPosition(scratch, target);
   }
-  if (ranker_ && adapter_->planar() && !insideWindow(target)) {
+  if (exploring() && adapter_->planar() && !insideWindow(target)) {
     recordFailure(target, PointLabel::kBeyondWindow, near->index, 1.0, scratch);
     ++failed_attempts_;
     return Extension::kFailed;
@@ -130,7 +130,7 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
   // DSVP's minimum vertex spacing (exploration mode only, like the minimum extension: toward a
   // goal it would forbid the node that reaches the goal region), tested before the far more
   // expensive motion check: a target that would not become a node records nothing.
-  if (ranker_ && spacing_ > 0.0) {
+  if (exploring() && spacing_ > 0.0) {
     if (pinned_) {
       // The planar graph's distance is x/y: the grid's exact test, without a nearest-node scan.
       if (spacing_grid_.anyWithin(target.head<2>(), spacing_)) return Extension::kSkipped;
@@ -198,22 +198,22 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
 
 void ExplorationRRG::connectNeighbours(int idx) {
   // Goal mode's k-nearest connections are made when a solution is extracted (validatedPath).
-  if (!ranker_ && connection_radius_ <= 0.0) return;
+  if (!exploring() && connection_radius_ <= 0.0) return;
   Node* n = nodes_[idx];
   std::vector<Node*>& nbrs = neighbour_scratch_;
   nbrs.clear();
   if (connection_radius_ > 0.0) {
     nn_->nearestR(n, connection_radius_, nbrs);
-  } else if (ranker_) {
+  } else if (exploring()) {
     // DSVP's fixed radius: 3 x max_extension (3 m).
-    nn_->nearestR(n, 3.0 * max_ext_, nbrs);
+    nn_->nearestR(n, kDsvpConnectionFactor * max_ext_, nbrs);
   }
   for (Node* m : nbrs) {
     if (m == n ||
         std::find(n->neighbours.begin(), n->neighbours.end(), m->index) != n->neighbours.end()) {
       continue;
     }
-    if (!ranker_) {
+    if (!exploring()) {
       // Goal mode: validated only if a candidate solution path uses it (validatedPath).
       n->candidates.push_back(m->index);
       m->candidates.push_back(idx);
@@ -255,7 +255,8 @@ void ExplorationRRG::reuseSeeds() {
     return (seeds_[a] - root_position_).head<2>().squaredNorm() <
            (seeds_[b] - root_position_).head<2>().squaredNorm();
   });
-  const double radius = connection_radius_ > 0.0 ? connection_radius_ : 3.0 * max_ext_;
+  const double radius =
+      connection_radius_ > 0.0 ? connection_radius_ : kDsvpConnectionFactor * max_ext_;
   ob::State* candidate = si_->allocState();
   for (std::size_t k : order) {
     const Vec3& p = seeds_[k];
@@ -297,7 +298,7 @@ void ExplorationRRG::reuseSeeds() {
 
 void ExplorationRRG::addCarriedVch() {
   // Exploration mode only: the window the rule prunes against exists there.
-  if (ranker_ && adapter_->planar()) {
+  if (exploring() && adapter_->planar()) {
     const VchWindow window{root_position_.head<2>(), window_half_x_, window_half_y_,
                            carried_vch_margin_};
     for (const VchPoint& p : pruneCarriedVch(carried_, window)) {

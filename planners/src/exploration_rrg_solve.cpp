@@ -111,7 +111,7 @@ void ExplorationRRG::startIteration(const ob::State* start) {
   root_position_ = classifier_ != nullptr ? classifier_->checker().sensorPosition(root)
                                           : adapter_->position(root);
   HullDownsampling grid;
-  if (ranker_) grid = ranker_->hullDownsampling().value_or(HullDownsampling());
+  if (exploring()) grid = ranker_->hullDownsampling().value_or(HullDownsampling());
   failure_cells_.reset(grid);
   if (pinned_) {
     spacing_grid_.reset(root_position_.head<2>(), Vec2(window_half_x_, window_half_y_), spacing_);
@@ -129,10 +129,15 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     return ob::PlannerStatus::INVALID_START;
   }
   checkValidity();
+  // Exploration mode scores nodes with the ranker: without one there is nothing to pick.
+  if (exploring() && !ranker_) {
+    OMPL_ERROR("%s: exploration mode needs a ranker (setRanker)", getName().c_str());
+    return ob::PlannerStatus::ABORT;
+  }
   // The map does not change during solve(): its motion checks share one memo of voxel states.
   std::optional<map::StateClassifier::MemoScope> memo;
   if (classifier_ != nullptr) memo.emplace(classifier_->checker().classifier());
-  pinned_ = ranker_ && classifier_ != nullptr && adapter_->planar();
+  pinned_ = exploring() && classifier_ != nullptr && adapter_->planar();
   if (nodes_.empty()) {
     const ob::State* start = pis_.nextStart();
     if (start == nullptr) {
@@ -157,7 +162,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
   while (!ptc) {
     ++iterations_;
     ++attempts;
-    if (ranker_) {
+    if (exploring()) {
       if (new_nodes_ >= max_new_nodes_) break;
       // DSVP stops early once enough nodes exist and one of them has positive gain; re-checked
       // whenever the graph has grown since the last check (one ranking per new node at most).
@@ -169,9 +174,9 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
       // A saturated graph: the window holds no room for another node.
       if (since_new_node >= saturation_attempts_) break;
       // DSVP's guard against a tree that cannot grow any more.
-      if (attempts > 1000 * (nodes_.size() + 1)) break;
+      if (attempts > kDsvpAttemptGuardFactor * (nodes_.size() + 1)) break;
     }
-    if (!ranker_ && sampleable != nullptr && rng_.uniform01() < goal_bias_ &&
+    if (!exploring() && sampleable != nullptr && rng().uniform01() < goal_bias_ &&
         sampleable->canSample()) {
       sampleable->sampleGoal(sample);
     } else {
@@ -182,7 +187,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
       continue;
     }
     since_new_node = 0;
-    if (!ranker_ && goal->isSatisfied(nodes_.back()->state)) {
+    if (!exploring() && goal->isSatisfied(nodes_.back()->state)) {
       goal_node = nodes_.back()->index;
       break;
     }
@@ -191,7 +196,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
   si_->freeState(scratch);
   // The final ranking: skipped when the last check already scored this graph, so the planner
   // overruns the termination condition by at most one ranking (plus this Dijkstra).
-  if (ranker_ && scored_nodes_ != nodes_.size()) {
+  if (exploring() && scored_nodes_ != nodes_.size()) {
     rank();
   } else {
     rebuildTree();
@@ -203,7 +208,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
   int target = -1;
   bool exact = false;
   double difference = 0.0;
-  if (ranker_) {
+  if (exploring()) {
     if (scores_.size() != nodes_.size()) {
       OMPL_ERROR("%s: the ranker returned %zu scores for %zu nodes", getName().c_str(),
                  scores_.size(), nodes_.size());
@@ -230,9 +235,10 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     difference = best;
   }
   if (target < 0) return ob::PlannerStatus::TIMEOUT;
+  solution_node_ = target;
   // Exploration mode: the path along the graph's shortest paths, the ones handed to the ranker.
   std::vector<int> chain;
-  if (ranker_) {
+  if (exploring()) {
     for (int v = target; v >= 0; v = tree_.path_predecessor[v]) chain.push_back(v);
   } else {
     chain = validatedPath(target);

@@ -51,6 +51,12 @@ void validatePlannerParams(const std::map<std::string, std::string>& params) {
     }
     if (!ok) throw ConfigError("planner." + key + ": value '" + value + "' " + why);
   }
+  // The local stage always explores; a config asking for goal mode is a mistake, not a wish.
+  const auto mode = params.find("mode");
+  if (mode != params.end() && probe.getMode() != ExplorationRRG::Mode::kExploration) {
+    throw ConfigError("planner.mode: value '" + mode->second +
+                      "' not accepted (the local stage runs in exploration mode)");
+  }
 }
 
 LocalStage::LocalStage(const map::OccupancyMap& map,
@@ -91,6 +97,7 @@ LocalStage::LocalStage(const map::OccupancyMap& map,
   }
   s.planner->setWindowHalfX(gain_window[0]);
   s.planner->setWindowHalfY(gain_window[1]);
+  s.planner->setMode(ExplorationRRG::Mode::kExploration);
   s.planner->setRanker(s.gain_ranker);
   s.planner->setSeed(config.seed);
   s.pdef = std::make_shared<ob::ProblemDefinition>(s.si);

@@ -50,6 +50,7 @@ std::shared_ptr<ExplorationRRG> makeExplorationRRG(const ob::SpaceInformationPtr
   // The window the gain counts in, as in the exploration (LocalStage).
   p->setWindowHalfX(g.window_half_extent_m.x());
   p->setWindowHalfY(g.window_half_extent_m.y());
+  p->setMode(ExplorationRRG::Mode::kExploration);
   p->setRanker(ranker_out);
   p->setName(method == gain::GainMethod::kGraph ? "ExplorationRRG_GraphGain"
                                                 : "ExplorationRRG_UnknownGain");

@@ -56,6 +56,7 @@ PlanSession::PlanSession(const world::GroundTruth& truth, const PlanSessionOptio
   if (!planner_->params().setParams(params, /*ignoreUnknown=*/false)) {
     throw ConfigError("planner: unknown or malformed parameter");
   }
+  planner_->setMode(planners::ExplorationRRG::Mode::kExploration);
   planner_->setRanker(ranker_);
   planner_->setSeed(options.seed);
   pdef_ = std::make_shared<ob::ProblemDefinition>(si_);

@@ -67,6 +67,7 @@ class BoundedTest : public ::testing::Test {
     auto planner = std::make_shared<ExplorationRRG>(si_);
     planner->setWindowHalfX(window_half);
     planner->setWindowHalfY(window_half);
+    planner->setMode(ExplorationRRG::Mode::kExploration);
     planner->setRanker(std::move(ranker));
     planner->setSeed(seed);
     pdef_ = std::make_shared<ob::ProblemDefinition>(si_);
@@ -168,8 +169,8 @@ TEST_F(BoundedTest, SaturatedGraphStopsAfterSaturationAttemptsWithoutANewNode) {
   // Same seed, same growth; 100 more attempts without a new node before the stop.
   ASSERT_EQ(b->getExplorationTree().nodes.size(), nodes);
   EXPECT_EQ(iterations(*b, si_), iterations(*a, si_) + 100);
-  // DSVP's guard alone (1000 x (nodes + 1) attempts) runs far longer.
-  EXPECT_GT(1000 * (nodes + 1), iterations(*a, si_) + 10000);
+  // DSVP's guard alone (kDsvpAttemptGuardFactor x (nodes + 1) attempts) runs far longer.
+  EXPECT_GT(kDsvpAttemptGuardFactor * (nodes + 1), iterations(*a, si_) + 10000);
 }
 
 TEST_F(BoundedTest, EarlyStopIsRecheckedAfterEveryNewNode) {

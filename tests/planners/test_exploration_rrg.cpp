@@ -56,6 +56,7 @@ class ExplorationTest : public ::testing::Test {
     auto planner = std::make_shared<ExplorationRRG>(si_);
     planner->setWindowHalfX(window_half);
     planner->setWindowHalfY(window_half);
+    planner->setMode(ExplorationRRG::Mode::kExploration);
     planner->setRanker(ranker_);
     planner->setSeed(seed);
     pdef_ = std::make_shared<ob::ProblemDefinition>(si_);
@@ -102,7 +103,8 @@ TEST_F(ExplorationTest, WallGivesOccupiedAndUnobservedGivesUnknownFailures) {
   }
   EXPECT_GT(occupied, 5);
   EXPECT_GT(unknown, 5);
-  // The 9 m x 12 m observed region holds about 100 nodes at DSVP's 0.8 m spacing.
+  // The 9 m x 12 m observed region holds about 100 nodes at DSVP's spacing
+  // (kDsvpMinVertexSpacing).
   EXPECT_GT(tree.nodes.size(), 60u);
 }
 
@@ -116,7 +118,7 @@ TEST_F(ExplorationTest, WindowEdgeGivesBeyondWindowFailures) {
     ++beyond;
     const double m = std::max(std::abs(f.position.x()), std::abs(f.position.y()));
     EXPECT_GT(m, 2.0);
-    EXPECT_LE(m, 2.0 + 1.0 + 1e-9);  // within one maximal extension of the edge
+    EXPECT_LE(m, 2.0 + kDsvpMaxExtension + 1e-9);  // within one maximal extension of the edge
   }
   EXPECT_GT(beyond, 5);
   for (const TreeNode& n : tree.nodes) {
@@ -157,6 +159,20 @@ TEST_F(ExplorationTest, SolutionLeadsToTheBestScoredNodeAlongValidEdges) {
   EXPECT_DOUBLE_EQ(v[0], *std::max_element(scores.begin() + 1, scores.end()));
   EXPECT_TRUE(path->check());
   EXPECT_GE(ranker_->calls, 1);
+  // The chosen viewpoint is PlannerData's one goal vertex, as RRT exports its goal motion.
+  ob::PlannerData data(si_);
+  planner->getPlannerData(data);
+  ASSERT_EQ(data.numGoalVertices(), 1u);
+  const ob::PlannerDataVertex& goal = data.getGoalVertex(0);
+  EXPECT_EQ(goal.getTag(), kNodeTag);
+  EXPECT_TRUE(si_->equalStates(goal.getState(), end));
+}
+
+TEST_F(ExplorationTest, ExplorationModeWithoutARankerAborts) {
+  auto planner = makePlanner(6.0, Vec3(0.0, 0.0, 0.75));
+  planner->setRanker(nullptr);
+  EXPECT_EQ(planner->solve(1.0), ob::PlannerStatus::ABORT);
+  EXPECT_FALSE(pdef_->hasSolution());
 }
 
 TEST_F(ExplorationTest, SameSeedSameGraphAndFailures) {

@@ -1,6 +1,6 @@
 // ExplorationRRG with the gain module's ranker: the paper's Fig. 3 at planner level.
+#include "support/map_builders.h"
 #include <gtest/gtest.h>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
 
@@ -8,7 +8,6 @@
 #include "gg/planners/exploration_goal.h"
 #include "gg/planners/exploration_rrg.h"
 #include "gg/planners/gain_ranker.h"
-#include "support/map_builders.h"
 
 namespace gg::planners {
 namespace {
@@ -50,6 +49,7 @@ Outcome planInRoom(bool gap, gain::GainMethod method) {
   config.method = method;
   auto ranker = std::make_shared<GainRanker>(std::make_shared<gain::ExplorationRanker>(m, config));
   ExplorationRRG planner(si);
+  planner.setMode(ExplorationRRG::Mode::kExploration);
   planner.setRanker(ranker);
   planner.setSeed(3);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -76,8 +76,7 @@ TEST(GainRankerTest, ClosedRoomHasNoGraphGainAnOpeningHas) {
 }
 
 TEST(GainRankerTest, UnknownGainAlsoSeesTheOpening) {
-  EXPECT_EQ(planInRoom(true, gain::GainMethod::kUnknown).status,
-            ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(planInRoom(true, gain::GainMethod::kUnknown).status, ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 }  // namespace

@@ -75,6 +75,7 @@ class CorridorTest : public ::testing::Test {
     planner_ = std::make_shared<ExplorationRRG>(si_);
     planner_->setWindowHalfX(kHalf);
     planner_->setWindowHalfY(kHalf);
+    planner_->setMode(ExplorationRRG::Mode::kExploration);
     planner_->setRanker(ranker_);
     planner_->setSeed(11);
     pdef_ = std::make_shared<ob::ProblemDefinition>(si_);

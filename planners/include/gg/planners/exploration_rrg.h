@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
@@ -33,6 +34,24 @@ enum PlannerDataTag : int {
   kCarriedTagOffset = 4
 };
 
+/// @name DSVP's local-stage constants
+/// The values of DSVP's released local planner (H. Zhu et al., IROS 2021; its
+/// `drrt_planner` launch parameters), used where a parameter is 0 (auto) and the map classifier
+/// is installed, and as DSVP's fixed rules.
+/// @{
+/// Minimum extension length (m): a nearer sample is not extended toward.
+inline constexpr double kDsvpMinExtension = 0.8;
+/// Maximum extension length (m): the steering step.
+inline constexpr double kDsvpMaxExtension = 1.0;
+/// Minimum distance between graph nodes (m).
+inline constexpr double kDsvpMinVertexSpacing = 0.8;
+/// Connection radius as a multiple of the maximum extension (DSVP: 3 m at 1 m extensions).
+inline constexpr double kDsvpConnectionFactor = 3.0;
+/// Growth stops after kDsvpAttemptGuardFactor x (nodes + 1) extension attempts: DSVP's guard
+/// against a graph that cannot grow any more.
+inline constexpr unsigned long kDsvpAttemptGuardFactor = 1000;
+/// @}
+
 /// @anchor gExplorationRRG
 /// @par Short description
 /// A sliding-window rapidly-exploring random graph (DSVP's local stage) that records every
@@ -42,21 +61,26 @@ enum PlannerDataTag : int {
 /// to valid neighbours within the connection radius), a collision or untraversable terrain is an
 /// occupied failure, entering unobserved space an unknown (frontier) failure, a target outside
 /// the window a beyond-window failure. The failures plus the nodes are what the Graph Gain hull
-/// wraps. With a ViewpointRanker the planner stops at its node budget (DSVP: 200 new nodes, or
+/// wraps. In exploration mode the planner stops at its node budget (DSVP: 200 new nodes, or
 /// 120 once a node with positive gain exists), or when the graph is saturated, and returns the
-/// path to the best-scored node (exact when its score is positive). Without one it is an RRG
+/// path to the best-scored node (exact when its score is positive). In goal mode it is an RRG
 /// toward the problem's goal. Failure-aware classification needs MapValidityChecker +
 /// ClassifyingMotionValidator (see installClassifier); with stock OMPL checkers every failed
 /// motion counts as occupied.
 ///
 /// @par Modes
-/// - Exploration mode (a ranker is set): DSVP's rules. With graphgain's classifier and a
-///   RealVector(2|3)/SE2 space the graph is planar: nearest neighbours and extensions use x, y
-///   only and the terrain decides each node's height. Connection radius 3 x max_extension (DSVP:
-///   3 m). The graph's path metric is the 3-D distance between node positions, the ranker's
-///   metric; the shortest paths go to the ranker in ExplorationTree::path_predecessor, so the
-///   returned path is the path it scored.
-/// - Goal mode (no ranker): an RRG on the whole space with the state space's own distance() and
+/// The caller chooses the mode (setMode(), or the `mode` parameter: `goal` or `exploration`);
+/// nothing infers it. The default is goal mode, so that the planner behaves as an ordinary OMPL
+/// planner inside SimpleSetup or Benchmark.
+/// - Exploration mode (Mode::kExploration; needs a ranker, see setRanker(): solve() reports
+///   OMPL_ERROR and returns PlannerStatus::ABORT without one): DSVP's rules. With graphgain's
+///   classifier and a RealVector(2|3)/SE2 space the graph is planar: nearest neighbours and
+///   extensions use x, y only and the terrain decides each node's height. Connection radius 3 x
+///   max_extension (DSVP: 3 m, kDsvpConnectionFactor). The graph's path metric is the 3-D distance
+///   between node positions, the ranker's metric; the shortest paths go to the ranker in
+///   ExplorationTree::path_predecessor, so the returned path is the path it scored.
+/// - Goal mode (Mode::kGoal; a ranker, if set, is not used): an RRG on the whole space with the
+/// state space's own distance() and
 ///   interpolate() (SE2 rotations and R^3 heights are reached exactly), goal bias, no minimum
 ///   extension or vertex spacing. Connections use PRM*'s k-nearest rule
 ///   k = ceil(e (1 + 1/d) ln n) (d = the space's dimension, n = graph size; the rule of OMPL's
@@ -95,6 +119,12 @@ enum PlannerDataTag : int {
 /// Expansion, IROS 2021; the Graph Gain paper (../shared/paper).
 class ExplorationRRG : public ompl::base::Planner {
  public:
+  /// What solve() plans for (see Modes).
+  enum class Mode {
+    kGoal,        ///< An RRG toward the problem definition's goal.
+    kExploration  ///< DSVP's bounded local graph; the ranker picks the viewpoint.
+  };
+
   explicit ExplorationRRG(const ompl::base::SpaceInformationPtr& si);
   ~ExplorationRRG() override;
 
@@ -103,9 +133,22 @@ class ExplorationRRG : public ompl::base::Planner {
   /// Drops the graph, the failure records, the seeds and the carried V_ch.
   void clear() override;
   void setup() override;
+  /// Exports the graph (start vertex = the root), the failure records (see PlannerDataTag) and
+  /// the properties of the last solve(). The node the last solution path leads to (exploration
+  /// mode: the chosen viewpoint; goal mode: the node nearest the goal) is a goal vertex, as in
+  /// RRT's getPlannerData().
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /// The ranker that scores nodes; nullptr turns the planner into a goal-directed RRG.
+  /// Goal or exploration mode (default Mode::kGoal). Takes effect at the next solve(); the
+  /// graph of an earlier solve() is kept, so change it only after clear().
+  void setMode(Mode mode) { mode_ = mode; }
+  Mode getMode() const { return mode_; }
+  /// The `mode` parameter's form of setMode(): "goal" or "exploration"; throws ompl::Exception
+  /// on any other name.
+  void setModeName(const std::string& name);
+  std::string getModeName() const;
+
+  /// The ranker that scores nodes, required by exploration mode and unused in goal mode.
   void setRanker(ViewpointRankerPtr ranker) { ranker_ = std::move(ranker); }
   const ViewpointRankerPtr& getRanker() const { return ranker_; }
 
@@ -130,8 +173,12 @@ class ExplorationRRG : public ompl::base::Planner {
   void carryOver();
 
   /// Seeds the planner's own random generator (sampling in the window); with a fixed seed the
-  /// exploration mode is deterministic (same graph, same failures).
-  void setSeed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
+  /// exploration mode is deterministic (same graph, same failures). Without it the generator
+  /// takes its seed from OMPL's global one (ompl::RNG::setSeed) when setup() or solve() first
+  /// needs it, never at construction: a planner made only to check parameters (see
+  /// validatePlannerParams) must not start OMPL's random number generation, or a later
+  /// ompl::RNG::setSeed no longer seeds the stock planners.
+  void setSeed(std::uint32_t seed) { rng_.emplace(seed); }
 
   /// The graph and failure records of the last solve() (empty before any).
   const ExplorationTree& getExplorationTree() const { return tree_; }
@@ -152,6 +199,11 @@ class ExplorationRRG : public ompl::base::Planner {
   void setMaxExtension(double v);
   double getMaxExtension() const { return max_extension_; }
   /// 0 (default): the mode's rule (see Modes); > 0: connect to every neighbour within it.
+  /// min_extension, max_extension and min_vertex_spacing likewise take 0 (their default) as
+  /// "auto": with the map classifier DSVP's values (kDsvpMinExtension, kDsvpMaxExtension,
+  /// kDsvpMinVertexSpacing), otherwise SelfConfig's range for max_extension and no minimum.
+  /// The resolved values are used from setup() on; the parameters keep reading 0, so that
+  /// getParams() -> setParams() round-trips.
   void setConnectionRadius(double v);
   double getConnectionRadius() const { return connection_radius_; }
   void setMinVertexSpacing(double v);
@@ -218,6 +270,8 @@ class ExplorationRRG : public ompl::base::Planner {
   void rebuildTree();
   void rank();
   void validateParameters() const;
+  ompl::RNG& rng();
+  bool exploring() const { return mode_ == Mode::kExploration; }
 
   ompl::base::StateSamplerPtr sampler_;
   std::shared_ptr<ompl::NearestNeighbors<Node*>> nn_;
@@ -232,20 +286,23 @@ class ExplorationRRG : public ompl::base::Planner {
   ExplorationTree tree_;
   std::vector<double> scores_;
   std::size_t scored_nodes_ = 0;  // graph size of the last ranking (0: not ranked)
+  int solution_node_ = -1;        // the last solution path's end node (-1: none)
   std::vector<Vec3> seeds_;
   std::vector<VchPoint> carried_;
   ViewpointRankerPtr ranker_;
+  Mode mode_ = Mode::kGoal;
   std::optional<StateAdapter> adapter_;
   const ClassifyingMotionValidator* classifier_ = nullptr;
-  ompl::RNG rng_;
+  std::optional<ompl::RNG> rng_;  // made on first use, see setSeed()
   Vec3 root_position_ = Vec3::Zero();
 
   double window_half_x_ = 15.0;
   double window_half_y_ = 15.0;
-  double min_extension_ = 0.0;        // 0: SelfConfig (DSVP 0.8 with a map classifier)
-  double max_extension_ = 0.0;        // 0: SelfConfig (DSVP 1.0 with a map classifier)
-  double connection_radius_ = 0.0;    // 0: the mode's rule
-  double min_vertex_spacing_ = -1.0;  // < 0: 0.8 x min_extension... resolved in setup()
+  // 0 = auto for the next four; setup() resolves them into min_ext_, max_ext_, spacing_.
+  double min_extension_ = 0.0;
+  double max_extension_ = 0.0;
+  double connection_radius_ = 0.0;
+  double min_vertex_spacing_ = 0.0;
   unsigned max_new_nodes_ = 200;
   unsigned min_new_nodes_with_gain_ = 120;
   double goal_bias_ = 0.05;

@@ -35,7 +35,8 @@ struct LocalStageConfig {
 
 /// Checks planner parameters (declareParam names, as YAML gives them) against ExplorationRRG:
 /// every key must be one of its parameters and every value acceptable to its setter, so that a
-/// config file fails when it is read, not when a run builds its planner.
+/// config file fails when it is read, not when a run builds its planner. `mode`, if given,
+/// must be `exploration`: the local stage always explores.
 /// @throws gg::ConfigError naming `planner.<key>` and the problem.
 void validatePlannerParams(const std::map<std::string, std::string>& params);
 
