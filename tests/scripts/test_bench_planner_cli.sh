@@ -2,7 +2,7 @@
 # `graphgain bench planner` end to end: problems saved by `graphgain explore --save-snapshots`,
 # OMPL's Benchmark over ExplorationRRG (Graph / Unknown Gain), RRT, RRTConnect and PRM,
 # runtime.db through ompl_benchmark_statistics with Planner Arena's schema, resuming, the same
-# ExplorationRRG results on a second run, bad input, and the report.
+# rows for every planner on a second run with the same seed, bad input, and the report.
 # Usage: test_bench_planner_cli.sh GRAPHGAIN SOURCE_DIR OUT_DIR
 set -uo pipefail
 gg="$1"; src="$2"; out="$3"
@@ -48,6 +48,48 @@ grep -q "0 benchmarked now, 2 recorded before" "$out/again.log" || fail "resume:
 "$gg" bench planner --config "$data/planner_bench_smoke.yaml" --problems "$out/explore/problems" \
   --out "$out/bench2" >"$out/bench2.log" 2>&1 || fail "second bench exited $?"
 $check same_rrg "$out/bench/runtime.db" "$out/bench2/runtime.db" || fail "not deterministic"
+
+# 3b. Seeded before any random generator exists: an explore config with planner parameters makes
+# the loader build a planner to check them, which once started OMPL's generation before
+# ompl::RNG::setSeed ran (OMPL then says so and the stock planners ran unseeded). Two runs with the
+# same seed give the same rows for every planner, apart from wall-clock columns. OMPL's PRM grows
+# its roadmap in one thread while another looks for a solution every 10 ms, so its roadmap at the
+# solution depends on timing: its rows are compared on status and success only.
+printf 'name: planner_seeded\nexplore_configs: [%s, %s]\nplanners: [graph_gain, unknown_gain, rrt, rrt_connect, prm]\nruns: 2\ntime_limit_s: 1.0\nseed: 7\n' \
+  "$data/explore_two_rooms_run.yaml" "$src/configs/explore/railing_room.yaml" >"$out/seeded.yaml"
+for k in 1 2; do
+  "$gg" bench planner --config "$out/seeded.yaml" --problems "$out/explore/problems" \
+    --out "$out/seeded$k" >"$out/seeded$k.log" 2>&1 || fail "seeded bench $k exited $?: $(cat "$out/seeded$k.log")"
+done
+for f in "$out"/bench.log "$out"/bench2.log "$out"/seeded1.log "$out"/seeded2.log; do
+  grep -q "Random number generation already started" "$f" && fail "$f: seeded too late: $(cat "$f")"
+done
+/usr/bin/python3 - "$out/seeded1/runtime.db" "$out/seeded2/runtime.db" $planners <<'PY' || fail "seeded runs differ"
+import sqlite3, sys
+WALL = {"id", "experimentid", "plannerid", "time", "memory", "tree_time", "gain_time", "hull_time",
+        "ranking_time", "shadow_gain_time"}
+PRM_ONLY = {"status", "solved"}
+def rows(path):
+    db = sqlite3.connect(path)
+    cols = [r[1] for r in db.execute("PRAGMA table_info(runs)") if r[1] not in WALL]
+    q = ("SELECT e.name, p.name, e.seed, %s FROM runs r JOIN experiments e ON r.experimentid=e.id "
+         "JOIN plannerConfigs p ON r.plannerid=p.id ORDER BY r.id" % ",".join("r." + c for c in cols))
+    out = []
+    for r in db.execute(q):
+        values = dict(zip(cols, r[3:]))
+        if r[1] == "geometric_PRM":
+            values = {c: v for c, v in values.items() if c in PRM_ONLY}
+        out.append((r[0], r[1], r[2], sorted(values.items())))
+    return out
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+have = {r[1] for r in a}
+missing = ["geometric_" + p for p in sys.argv[3:] if "geometric_" + p not in have]
+assert not missing, "no rows of %s" % missing
+assert len(a) == len(b), "%d rows against %d" % (len(a), len(b))
+for x, y in zip(a, b):
+    assert x == y, "rows differ:\n%s\n%s" % (x, y)
+print("seeded runs: the same %d rows for %s" % (len(a), sorted(have)))
+PY
 
 # 4. Bad input: a clear message naming the input, exit 2, no database.
 expect_bad() {  # name, pattern, args...
