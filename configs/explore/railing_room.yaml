@@ -1,7 +1,8 @@
 # Exploration of the railing room (configs/worlds/railing_room.yaml) with DSVP's indoor
-# settings on graphgain's defaults. Every section is optional; the values written here are the
-# defaults, so that this file documents them (the keys are checked strictly), except where a
-# comment says why an exploration config departs from the library default.
+# settings on graphgain's defaults. Every section is optional and the keys are checked strictly.
+# The values written here are the defaults of the keys most often changed, not every key:
+# `graphgain explore --config <file> --print-config` prints the effective config with every key,
+# and docs/configuration.md lists every key with its default and unit.
 world: ../worlds/railing_room.yaml
 seed: 1
 shadow_gain: false
@@ -25,13 +26,9 @@ map:                # DSVP's indoor OctoMap
   resolution: 0.3
   occupancy_threshold: 0.7
   max_range: 15.0
-  # Misses never clear an occupied voxel (the library default is OctoMap's rule, false): the
-  # rays between a railing's rails would clear the voxel the rails occupy a fifth of.
+  # Keep occupied voxels: docs/decisions/0002-keep-occupied.md
   keep_occupied: true
-  # Terrain evidence from the exact rays at 0.1 m cells (0: none, the library default): a ray
-  # that passed below the floor within drop_clearance of the footprint makes the state a drop
-  # (a pit's rim inside a 0.3 m voxel), and the exact heights under a footprint the voxels show
-  # uneven must keep within the step limit (a 0.4 m platform on a floor at 0.17 m).
+  # Terrain evidence: docs/decisions/0008-terrain-evidence-in-built-in-worlds.md
   terrain_resolution: 0.1
   drop_clearance: 0.3
 planner:            # ExplorationRRG (declareParam names); the window follows gain
@@ -49,11 +46,7 @@ gain:
     degressive_coeff: 0.3
     surround_range_m: 4.0
     dtw_log_floor: 1.0
-    # DSVP's node-density bonus exp(density_coeff * N) is off in every exploration config: the
-    # RRG keeps 300-400 nodes in the window (DSVP caps its graph near 120), so in a room already
-    # explored N reaches ~80 and e^8 outweighs any volumetric gain, and the robot lingered there
-    # (default world, seed 2: 3.9 % observed after 400 s with it, 33.3 % without). The official
-    # Graph Gain code comments the term out as well. The library default stays DSVP's 0.1.
+    # Density term off: docs/decisions/0001-density-term-off.md
     density_coeff: 0.0
   range_m: 5.0
   min_effective_gain: 10.0
@@ -79,4 +72,5 @@ loop:
   max_sim_time_s: 3600.0
   stall_time_s: 300.0
   progress_timeout_s: 30.0
-  end_without_frontiers: true   # no frontier left, no gain for progress_timeout_s: the end
+  # The end without frontiers: docs/decisions/0005-end-without-frontiers.md
+  end_without_frontiers: true
