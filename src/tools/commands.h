@@ -13,7 +13,7 @@ namespace gg::tools {
 /// A subcommand's body; it returns the process exit code.
 using Command = std::function<int()>;
 
-/// Exit codes of every graphgain command (documented in the README).
+/// Exit codes of every graphgain command (documented in docs/tool.md).
 constexpr int kExitOk = 0;
 /// Bad input: a missing or corrupt file, an invalid key or value, a start outside the world or
 /// not standable in the ground truth.

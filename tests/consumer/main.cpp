@@ -1,5 +1,5 @@
 // Proves that an installed graphgain works for an OMPL user: graphgain's map classifier and its
-// ExplorationRRG planner inside OMPL's SimpleSetup, exactly as in the README's example.
+// ExplorationRRG planner inside OMPL's SimpleSetup, exactly as in docs/architecture.md's example.
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -25,7 +25,7 @@ int main() {
   map.setCells(air, gg::CellState::kFree);
   auto classifier = std::make_shared<gg::map::StateClassifier>(map, gg::map::RobotConfig());
 
-  // The README's embedding example starts here.
+  // docs/architecture.md's embedding example starts here.
   auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
   space->setBounds(-2.0, 2.0);
   ompl::geometric::SimpleSetup ss(space);

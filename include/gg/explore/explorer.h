@@ -182,7 +182,7 @@ struct ExploreHooks {
 /// The exploration loop: a simulated ground robot explores a ground truth with the local stage
 /// (ExplorationRRG in a sliding window, seeded with its previous graph and V_ch), the deciding
 /// gain (GainConfig::method) and DSVP's global stage, sensing with a simulated LiDAR at its rate
-/// in simulated time. See the README's "Exploration loop" for the order of events.
+/// in simulated time. docs/exploration.md ("The loop") gives the order of events.
 class Explorer {
  public:
   using Hooks = ExploreHooks;
