@@ -217,7 +217,7 @@ class ExplorationRRG : public ompl::base::Planner {
   void setSampleRadius(double v);
   double getSampleRadius() const { return sample_radius_; }
   /// Exploration mode stops growing after this many consecutive attempts without a new node
-  /// (default 10000; see the README for the measurements behind it).
+  /// (default 10000; docs/decisions/0004-saturation-attempts-10000.md gives the measurements).
   void setSaturationAttempts(unsigned v);
   unsigned getSaturationAttempts() const { return saturation_attempts_; }
   /// Exploration mode keeps one failure record per hull down-sampling cell (default true); goal
