@@ -19,12 +19,9 @@ struct LoopConfig {
   double max_yaw_rate_dps = 90.0;
   /// Simulated time step of the robot's motion; every step is checked against the ground truth.
   double control_dt_s = 0.05;
-  /// The robot turns in place while the heading error exceeds this, else drives and steers. The
-  /// planner validates straight edges, so the robot keeps to them: with 20 degrees its arcs cut
-  /// corners by a few centimetres and grazed the 0.4 m steps it had planned alongside (railing
-  /// room, seed 3: one collision, none at 5 degrees); with 5 degrees it still grazed door jambs
-  /// whose faces the 0.3 m voxels met exactly (default world). 0 (the default): it turns onto
-  /// each edge exactly and then drives it straight.
+  /// The robot turns in place while the heading error exceeds this, else drives and steers. 0
+  /// (the default): it turns onto each edge exactly and then drives it straight, since the
+  /// planner validates straight edges (docs/decisions/0007-straight-edges-no-margin.md).
   double turn_in_place_deg = 0.0;
   /// The path's first waypoint counts as reached within this distance (m); the path starts at the
   /// robot. Later waypoints are driven onto exactly.
@@ -35,10 +32,7 @@ struct LoopConfig {
   double lookahead_m = 2.0;
   /// The planner and the lookahead check the robot's body grown by this much (radius, or
   /// half length and half width) on top of the sweep cover of planningRobot(); the ground
-  /// truth checks the true body. Off by default: with the sweep cover and the exact tracking
-  /// the default world's door jambs are not touched, and 5 cm made a 1.2 m door, which the
-  /// 0.3 m voxels narrow to 0.9 m, impassable for the planner on two of five seeds of the
-  /// two-room test world.
+  /// truth checks the true body. Off by default (docs/decisions/0007-straight-edges-no-margin.md).
   double planning_margin_m = 0.0;
   /// After a refused step the robot reverses this far along the way it came (a bumper's
   /// recovery), so that the next plan starts clear of what it touched. Without it the robot's
@@ -60,10 +54,8 @@ struct LoopConfig {
   /// A global iteration that finds no global frontier left, progress_timeout_s or more after the
   /// last observed-coverage gain (always so at a watchdog escape), ends the run as explored out
   /// (`no_candidates`, or the drive home) instead of relocating to the global graph's remaining
-  /// candidates: with no frontier in the map, their gain is one the map cannot confirm. Graph
-  /// Gain keeps such candidates in explored space (cells outside the hull stay outside whatever
-  /// the map knows of them), so without this its runs on the default world ended only by the
-  /// stall rule, 300 s of driving later; DSVP, too, ends when no global frontier remains.
+  /// candidates: with no frontier in the map, their gain is one the map cannot confirm
+  /// (docs/decisions/0005-end-without-frontiers.md).
   bool end_without_frontiers = true;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the
   /// local stage has just looked there and found nothing (DSVP "cleans" frontiers within 3 m).
@@ -120,15 +112,11 @@ inline map::MapConfig explorationMap() {
 
 /// Everything an exploration run needs besides the world: one configs/explore/*.yaml.
 struct ExploreConfig {
-  /// The robot; unobserved floor is assumed level (DSVP's terrain map), since a VLP-16 at
-  /// 0.75 m never sees the floor within 2.8 m of itself and a strict robot could not leave a
-  /// small room.
+  /// The robot; unobserved floor is assumed level, as DSVP's terrain map does
+  /// (docs/decisions/0006-assume-level-floor.md).
   map::RobotConfig robot = assumeLevelRobot();
   sensor::LidarConfig sensor;
-  /// The map keeps occupied voxels against later misses: with OctoMap's rule the 6 cm rails of
-  /// the default world's railing hall were cleared by the rays passing between them, and the
-  /// robot drove into the railing and stayed trapped behind it (default world, seed 4: 3
-  /// collisions and 18.7 % observed; 0 and 58.6 % with the rule).
+  /// The map keeps occupied voxels against later misses (docs/decisions/0002-keep-occupied.md).
   map::MapConfig map = explorationMap();
   /// ExplorationRRG's parameters (declareParam names); the window follows the gain's.
   std::map<std::string, std::string> planner_params;
