@@ -1,5 +1,5 @@
 # One local planning iteration as DSVP's indoor configuration, with DSVP's Unknown Gain.
-# planner: ExplorationRRG's parameters (the declareParam names; 0 = auto, see the README).
+# planner: ExplorationRRG's parameters (the declareParam names; 0 = auto, see docs/planner.md).
 planner:
   window_half_x: 15.0
   window_half_y: 15.0
