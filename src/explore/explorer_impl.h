@@ -9,6 +9,7 @@
 
 #include "gg/explore/explorer.h"
 #include "gg/explore/frontiers.h"
+#include "gg/explore/relocation_attempts.h"
 #include "gg/map/state_classifier.h"
 #include "gg/planners/local_stage.h"
 #include "gg/sensor/simulated_lidar.h"
@@ -19,7 +20,7 @@ namespace gg::explore {
 struct Explorer::Impl {
   Impl(const world::GroundTruth& truth, const ExploreConfig& config);
 
-  enum class Drive { kReached, kPeriod, kObstacle, kBlocked, kStopped };
+  using Drive = DriveEnd;
 
   void updateSensor();
   // Footprint knowledge at every call; LiDAR scans due by simulated time (or one now when
@@ -45,7 +46,7 @@ struct Explorer::Impl {
   // escape: started by the watchdog, so the target lies beyond the sliding window if possible.
   std::optional<Termination> globalIteration(IterationRecord& rec, bool escape);
   // A relocation toward the nearest reachable global frontier cluster (beyond min_distance, if
-  // > 0), or nullopt.
+  // > 0; chooseFrontierTarget()), or nullopt.
   std::optional<std::pair<Candidate, std::vector<int>>> frontierRelocation(int from,
                                                                            double min_distance);
   void snapshot(const IterationRecord& rec);
@@ -54,8 +55,8 @@ struct Explorer::Impl {
   void linkRoot(const std::vector<int>& ids);
   // Removes the edges of a global path that the robot's map now shows blocked.
   void dropBlockedEdges(const std::vector<int>& path);
-  // What a global drive's ending teaches: blocked edges go, targets that cannot be reached or
-  // have been looked at are given up.
+  // What a global drive's ending teaches (RelocationAttempts): blocked edges go, targets that
+  // cannot be reached or have been looked at are given up.
   void afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path);
   // Drives back to the start along the global graph (LoopConfig::return_home).
   std::optional<Termination> returnHome();
@@ -92,8 +93,8 @@ struct Explorer::Impl {
   std::optional<Vec2> relocation_frontier;
   // The path index of the waypoint the robot was driving to when a step was last refused.
   std::size_t blocked_index = 0;
-  // Relocation attempts that ended short of or at each target (x, y in whole metres).
-  std::map<std::pair<long long, long long>, int> target_attempts;
+  // Relocation attempts that ended short of or at each target.
+  RelocationAttempts attempts;
   std::vector<double> gain_scratch[2];
   std::vector<std::uint8_t> in_local_graph;  // linkRoot's scratch, one flag per global node
   /// Ground-truth obstacle voxels the robot has touched: written into its map again after every

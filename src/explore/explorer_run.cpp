@@ -6,6 +6,8 @@
 
 #include "explorer_impl.h"
 
+#include "gg/explore/frontier_target.h"
+
 namespace gg::explore {
 
 namespace {
@@ -127,70 +129,21 @@ void Explorer::Impl::linkRoot(const std::vector<int>& ids) {
 
 std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRelocation(
     int from, double min_distance) {
-  // The frontier cluster nearest along the global graph, in two passes. The first takes DSVP's
-  // kind of target: clusters of at least three frontiers (a lone one is a hole the LiDAR left
-  // in a wall or floor), reached at the global-graph node x/y-closest to the cluster's frontier
-  // nearest the robot (same storey) that sees it, so that a frontier behind a wall does not
-  // count. The second takes any cluster at that frontier's x/y-closest node, as a frontier
-  // behind a door may be seen by no node yet. Only nodes beyond the clean radius of the robot
-  // count: the robot has just looked from the nodes it stands at, and a frontier it saw from
-  // there without observing it may be observable from elsewhere (railing alcove, Graph Gain
-  // seed 2: the alcove's frontiers, seen through the railing from the node in front of it, were
-  // given up and the run ended at 74 %). A cluster without such a node is given up; one whose
-  // node the robot cannot reach on the graph, or within min_distance, is skipped.
-  // Nearest first, not DSVP's newest first: the newest frontiers lie where the robot has just
-  // been, often pockets it cannot see into, and chasing them one by one left whole corridors
-  // unexplored when the run stalled (default world, seeds 2 and 5).
   const std::vector<Frontiers::Frontier> list = frontiers.list();
-  if (list.empty()) return std::nullopt;
-  const std::vector<std::vector<int>> groups =
-      Frontiers::clusters(list, 1.5 * config.loop.frontier_lattice_m);
-  const std::vector<double> cost = graph.distancesFrom(from);
-  const Vec2 robot = graph.nodes()[from].head<2>();
-  const double max_dz = config.robot.max_step + 0.5;
-  for (const bool strict : {true, false}) {
-    int best_node = -1, best_frontier = -1;
-    std::vector<Vec2> give_up;
-    for (const std::vector<int>& g : groups) {
-      if (strict && g.size() < 3) continue;
-      int rep = g.front();
-      for (int k : g) {
-        const double dk = (list[k].position.head<2>() - robot).squaredNorm();
-        if (dk < (list[rep].position.head<2>() - robot).squaredNorm()) rep = k;
-      }
-      const Vec3& f = list[rep].position;
-      const double clean2 = config.loop.clean_radius_m * config.loop.clean_radius_m;
-      const auto away = [&](int n) {
-        return (graph.nodes()[n].head<2>() - robot).squaredNorm() > clean2;
-      };
-      const int node =
-          strict
-              ? graph.nearestWithin(
-                    f, config.loop.frontier_reach_m, max_dz,
-                    [&](int n) { return away(n) && Frontiers::visible(*map, graph.nodes()[n], f); })
-              : graph.nearestWithin(f, config.loop.frontier_reach_m, max_dz, away);
-      if (strict && node < 0) continue;  // left to the second pass
-      if (node < 0) {
-        give_up.push_back(f.head<2>());
-        continue;
-      }
-      const double d = (graph.nodes()[node].head<2>() - robot).norm();
-      // Unreachable now is not given up: the graph may reach it after the next windows.
-      if (!std::isfinite(cost[node])) continue;
-      if (d <= min_distance) continue;
-      if (best_node < 0 || cost[node] < cost[best_node]) {
-        best_node = node;
-        best_frontier = rep;
-      }
-    }
-    for (const Vec2& p : give_up) frontiers.clean(p);
-    if (best_node >= 0) {
-      relocation_frontier = list[best_frontier].position.head<2>();
-      return std::make_pair(Candidate{best_node, list[best_frontier].iteration, 0.0},
-                            graph.shortestPath(from, best_node));
-    }
-  }
-  return std::nullopt;
+  FrontierTargetConfig c;
+  c.link_m = 1.5 * config.loop.frontier_lattice_m;
+  c.clean_radius_m = config.loop.clean_radius_m;
+  c.reach_m = config.loop.frontier_reach_m;
+  c.max_dz_m = config.robot.max_step + 0.5;
+  const FrontierChoice choice = chooseFrontierTarget(
+      graph, list, from, min_distance, c,
+      [&](const Vec3& n, const Vec3& f) { return Frontiers::visible(*map, n, f); });
+  for (const Vec2& p : choice.give_up) frontiers.clean(p);
+  if (!choice.target) return std::nullopt;
+  const Frontiers::Frontier& f = list[choice.target->frontier];
+  relocation_frontier = f.position.head<2>();
+  return std::make_pair(Candidate{choice.target->node, f.iteration, 0.0},
+                        graph.shortestPath(from, choice.target->node));
 }
 
 std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec, bool escape) {
@@ -256,41 +209,13 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
                                      const std::vector<int>& path) {
   const Vec2 goal =
       relocation_frontier ? *relocation_frontier : graph.nodes()[target.node].head<2>();
-  const auto giveUp = [&] {
-    graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
-    if (relocation_frontier) frontiers.clean(*relocation_frontier);
-  };
-  // Attempts per target, by the metre cell of its frontier (or node): the representative
-  // frontier of a cluster may move between attempts.
-  const auto attempt = [&] {
-    return ++target_attempts[{std::llround(goal.x()), std::llround(goal.y())}];
-  };
-  if (d == Drive::kObstacle) {
-    dropBlockedEdges(path);
-    // A target the robot was stopped short of twice is given up: the map keeps showing the
-    // graph's ways to it blocked (default world, seed 2: one frontier chosen three times in
-    // 120 s, never reached, until the run stalled).
-    if (attempt() >= 2) giveUp();
+  const AfterRelocation then = attempts.afterDrive(d, goal, relocation_frontier.has_value());
+  if (then.remove_refused_edge && blocked_index >= 1 && blocked_index < path.size()) {
+    graph.removeEdge(path[blocked_index - 1], path[blocked_index]);
   }
-  // At the node of a frontier the robot has looked at it while arriving. A frontier still
-  // there at the second arrival is given up: the LiDAR cannot see it from where the graph
-  // reaches. Without this the watchdog sent the robot back to one frontier node every 40 s for
-  // 300 s (default world, seed 3); giving up at the first arrival left a room behind a door
-  // that the 0.3 m voxels narrow to 0.9 m unexplored (seed 1, room N6).
-  if (d == Drive::kReached && relocation_frontier && attempt() >= 2) {
-    frontiers.clean(*relocation_frontier);
-  }
-  if (d == Drive::kBlocked) {
-    // The ground truth refused a step on the edge being driven: that edge goes whatever the
-    // map says of it (the map may not explain the refusal), the others the map now shows
-    // blocked go too, and the target is given up, so that the same refusal cannot repeat at
-    // every iteration (default world, seed 2, at the pit's edge: over 500 refusals in a row).
-    if (blocked_index >= 1 && blocked_index < path.size()) {
-      graph.removeEdge(path[blocked_index - 1], path[blocked_index]);
-    }
-    dropBlockedEdges(path);
-    giveUp();
-  }
+  if (then.drop_blocked_edges) dropBlockedEdges(path);
+  if (then.give_up_candidate) graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
+  if (then.give_up_frontier) frontiers.clean(*relocation_frontier);
 }
 
 void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {
