@@ -4,7 +4,8 @@
 if(GG_BUILD_TOOLS)
   # scripts/slurm_campaign.sbatch on a private one-node Slurm cluster (munged, slurmctld,
   # slurmd started and stopped by the test): a 2-task array + the dependent merge = unsharded.
-  # Its own time limit (300 s) lies below TIMEOUT so that it always stops its daemons.
+  # Its own time limit (240 s, after waiting up to 120 s for a concurrent run of itself) lies
+  # below TIMEOUT so that it always stops its daemons.
   add_test(NAME cluster_slurm
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_slurm.sh $<TARGET_FILE:graphgain>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster/slurm)
@@ -16,6 +17,6 @@ if(GG_BUILD_TOOLS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_parallel_shards.sh
                    $<TARGET_FILE:graphgain> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/cluster/parallel)
-  set_tests_properties(cluster_parallel_shards PROPERTIES LABELS cluster TIMEOUT 300
+  set_tests_properties(cluster_parallel_shards PROPERTIES LABELS cluster TIMEOUT 420
                        SKIP_RETURN_CODE 77)
 endif()

@@ -21,6 +21,12 @@ command -v parallel >/dev/null \
 parallel --will-cite --version 2>/dev/null | head -1 | grep -q "GNU parallel" \
   || { echo "SKIP: test_parallel_shards: 'parallel' is not GNU parallel (moreutils?); install the parallel package"; exit 77; }
 
+# Two invocations at once (e.g. ctest -L cluster while scripts/test runs) take turns: each
+# starts by removing the output directory.
+mkdir -p "$(dirname "$out")"
+exec {lock_fd}>"$out.lock"
+flock -w 120 "$lock_fd" || { echo "FAIL: test_parallel_shards: $out.lock held for 120 s by another run" >&2; exit 1; }
+start_s=$SECONDS
 rm -rf "$out"; mkdir -p "$out"
 out=$(cd "$out" && pwd)
 

@@ -18,8 +18,7 @@ campaign="$src/tests/data/campaign_cluster.yaml"
 runs=4                      # the campaign's runs (1 world x 2 methods x 2 seeds)
 compare=(/usr/bin/python3 "$src/tests/scripts/compare_coverage_db.py")
 export PATH="$PATH:/usr/sbin:/sbin"
-start_s=$SECONDS
-budget_s=300                # the whole test, below the ctest TIMEOUT so that the trap runs
+budget_s=240                # the test after the lock, below the ctest TIMEOUT so that the trap runs
 
 skip() { echo "SKIP: test_slurm: $*"; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "needs root to run a Slurm cluster (munged, slurmctld, slurmd); run as root"
@@ -27,6 +26,12 @@ for tool in munged mungekey munge slurmctld slurmd sbatch squeue sinfo scontrol 
   command -v "$tool" >/dev/null || skip "$tool is not installed (scripts/setup installs slurm-wlm and munge)"
 done
 
+# Two invocations at once (e.g. ctest -L cluster while scripts/test runs) take turns: each
+# starts by removing the output directory.
+mkdir -p "$(dirname "$out")"
+exec {lock_fd}>"$out.lock"
+flock -w 120 "$lock_fd" || { echo "FAIL: test_slurm: $out.lock held for 120 s by another run" >&2; exit 1; }
+start_s=$SECONDS
 rm -rf "$out"; mkdir -p "$out"
 out=$(cd "$out" && pwd)
 scratch="$out/cluster"      # daemons' keys, sockets, configuration, state and logs
@@ -117,8 +122,8 @@ cleanup() {
   exit $rc
 }
 trap cleanup EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+trap 'echo "FAIL: test_slurm: interrupted (SIGINT)" >&2; exit 130' INT
+trap 'echo "FAIL: test_slurm: terminated (SIGTERM)" >&2; exit 143' TERM
 
 # 0. The script refuses an array that is not 1-N (task ids would not be shards 1..N), before
 #    anything runs: run as a plain script with the variables Slurm sets for --array=0-1.
@@ -187,7 +192,7 @@ export SLURM_CONF="$conf"   # sbatch, squeue, sinfo, scontrol, scancel and the j
 mungekey --create --keyfile="$scratch/munge/munge.key"
 munged --foreground --socket="$sock" --key-file="$scratch/munge/munge.key" \
   --pid-file="$scratch/munge/munged.pid" --seed-file="$scratch/munge/munged.seed" \
-  >"$scratch/munged.log" 2>&1 &
+  >"$scratch/munged.log" 2>&1 {lock_fd}>&- &
 munged_pid=$!
 daemon_pids+=("munged $munged_pid")
 for _ in $(seq 1 100); do
@@ -197,9 +202,9 @@ for _ in $(seq 1 100); do
 done
 munge -n -S "$sock" | unmunge -S "$sock" >/dev/null || fail "munged does not answer on $sock"
 
-slurmctld -D -f "$conf" >"$scratch/slurmctld.stderr" 2>&1 &
+slurmctld -D -f "$conf" >"$scratch/slurmctld.stderr" 2>&1 {lock_fd}>&- &
 daemon_pids+=("slurmctld $!")
-slurmd -D -f "$conf" -N "$node" >"$scratch/slurmd.stderr" 2>&1 &
+slurmd -D -f "$conf" -N "$node" >"$scratch/slurmd.stderr" 2>&1 {lock_fd}>&- &
 daemon_pids+=("slurmd $!")
 state=""
 for _ in $(seq 1 120); do
