@@ -1,8 +1,10 @@
 # All OMPL-facing code lives here; the core (map, sensor, hull, gain) never includes OMPL.
 gg_add_library(planners
-  SOURCES src/state_adapter.cpp src/map_validity_checker.cpp src/classifying_motion_validator.cpp
+  SOURCES src/map_validity_checker.cpp src/classifying_motion_validator.cpp
           src/exploration_rrg.cpp src/exploration_rrg_extend.cpp src/exploration_rrg_solve.cpp
-          src/failure_cell_filter.cpp src/vch_pruning.cpp src/node_grid.cpp
+          # ExplorationRRG's helpers (as OMPL's planner-family subfolders, e.g. eitstar/).
+          src/support/state_adapter.cpp src/support/failure_cell_filter.cpp
+          src/support/vch_pruning.cpp src/support/node_grid.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
   PUBLIC_DEPS gg::map gg::ompl)
 

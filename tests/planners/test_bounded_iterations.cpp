@@ -20,8 +20,8 @@
 #include "gg/planners/classifying_motion_validator.h"
 #include "gg/planners/exploration_goal.h"
 #include "gg/planners/exploration_rrg.h"
-#include "gg/planners/failure_cell_filter.h"
 #include "gg/planners/gain_ranker.h"
+#include "gg/planners/support/failure_cell_filter.h"
 
 namespace gg::planners {
 namespace {

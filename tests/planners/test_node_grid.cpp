@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gg/planners/node_grid.h"
+#include "gg/planners/support/node_grid.h"
 
 namespace gg::planners {
 namespace {

@@ -17,7 +17,7 @@
 #include "gg/planners/exploration_goal.h"
 #include "gg/planners/exploration_rrg.h"
 #include "gg/planners/gain_ranker.h"
-#include "gg/planners/vch_pruning.h"
+#include "gg/planners/support/vch_pruning.h"
 
 namespace gg::planners {
 namespace {

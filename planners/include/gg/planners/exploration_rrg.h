@@ -13,10 +13,10 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include "gg/common/exploration_tree.h"
-#include "gg/planners/failure_cell_filter.h"
-#include "gg/planners/node_grid.h"
-#include "gg/planners/state_adapter.h"
-#include "gg/planners/vch_pruning.h"
+#include "gg/planners/support/failure_cell_filter.h"
+#include "gg/planners/support/node_grid.h"
+#include "gg/planners/support/state_adapter.h"
+#include "gg/planners/support/vch_pruning.h"
 #include "gg/planners/viewpoint_ranker.h"
 
 namespace gg::planners {

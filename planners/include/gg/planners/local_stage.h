@@ -15,7 +15,7 @@
 #include "gg/map/occupancy_map.h"
 #include "gg/map/robot_config.h"
 #include "gg/map/state_classifier.h"
-#include "gg/planners/vch_pruning.h"
+#include "gg/planners/support/vch_pruning.h"
 
 namespace gg::planners {
 

@@ -8,7 +8,7 @@
 
 #include "gg/common/types.h"
 #include "gg/map/state_classifier.h"
-#include "gg/planners/state_adapter.h"
+#include "gg/planners/support/state_adapter.h"
 
 namespace gg::planners {
 

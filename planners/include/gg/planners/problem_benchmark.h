@@ -43,10 +43,11 @@ struct ProblemBenchmarkResult {
 /// (within goal_tolerance_m), which ExplorationRRG ignores (its ranker picks the target). Before
 /// every run each ExplorationRRG gets the problem's seeds, carried V_ch, exploration direction
 /// and a seed of its own (bench.seed + run index); after it, the post-run event adds the hull,
-/// gain, ranking and tree (run time minus rankings) times (s), rankings, best gain (m^3), best score, hull vertices and the
-/// distance of the chosen node to the saved viewpoint. Planner names: ExplorationRRG_GraphGain,
-/// ExplorationRRG_UnknownGain, RRT, RRTConnect, PRM.
-/// Call ompl::RNG::setSeed() once per process before the first call for repeatable stock runs.
+/// gain, ranking and tree (run time minus rankings) times (s), rankings, best gain (m^3), best
+/// score, hull vertices and the distance of the chosen node to the saved viewpoint. Planner names:
+/// ExplorationRRG_GraphGain, ExplorationRRG_UnknownGain, RRT, RRTConnect, PRM. Call
+/// ompl::RNG::setSeed() once per process before the first ompl::RNG exists (before the first
+/// stock planner, GNAT or 3-D RealVector space setup) for repeatable stock runs.
 /// @throws ConfigError on a malformed planner parameter.
 ProblemBenchmarkResult benchmarkProblem(const ProblemBenchmarkInput& input);
 

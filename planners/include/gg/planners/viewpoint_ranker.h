@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "gg/common/exploration_tree.h"
-#include "gg/planners/failure_cell_filter.h"
+#include "gg/planners/support/failure_cell_filter.h"
 
 namespace gg::planners {
 

@@ -1,5 +1,5 @@
-#ifndef GG_PLANNERS_VCH_PRUNING_H_
-#define GG_PLANNERS_VCH_PRUNING_H_
+#ifndef GG_PLANNERS_SUPPORT_VCH_PRUNING_H_
+#define GG_PLANNERS_SUPPORT_VCH_PRUNING_H_
 
 #include <vector>
 
@@ -36,4 +36,4 @@ std::vector<VchPoint> pruneCarriedVch(const std::vector<VchPoint>& points, const
 
 }  // namespace gg::planners
 
-#endif  // GG_PLANNERS_VCH_PRUNING_H_
+#endif  // GG_PLANNERS_SUPPORT_VCH_PRUNING_H_

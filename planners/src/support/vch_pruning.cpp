@@ -1,4 +1,4 @@
-#include "gg/planners/vch_pruning.h"
+#include "gg/planners/support/vch_pruning.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "gg/planners/state_adapter.h"
+#include "gg/planners/support/state_adapter.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>

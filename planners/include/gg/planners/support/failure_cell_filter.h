@@ -1,5 +1,5 @@
-#ifndef GG_PLANNERS_FAILURE_CELL_FILTER_H_
-#define GG_PLANNERS_FAILURE_CELL_FILTER_H_
+#ifndef GG_PLANNERS_SUPPORT_FAILURE_CELL_FILTER_H_
+#define GG_PLANNERS_SUPPORT_FAILURE_CELL_FILTER_H_
 
 #include <array>
 #include <cstddef>
@@ -72,4 +72,4 @@ class FailureCellFilter {
 
 }  // namespace gg::planners
 
-#endif  // GG_PLANNERS_FAILURE_CELL_FILTER_H_
+#endif  // GG_PLANNERS_SUPPORT_FAILURE_CELL_FILTER_H_

@@ -1,4 +1,4 @@
-#include "gg/planners/failure_cell_filter.h"
+#include "gg/planners/support/failure_cell_filter.h"
 
 #include <cmath>
 

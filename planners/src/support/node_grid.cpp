@@ -1,4 +1,4 @@
-#include "gg/planners/node_grid.h"
+#include "gg/planners/support/node_grid.h"
 
 #include <algorithm>
 #include <cmath>

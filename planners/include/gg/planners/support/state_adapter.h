@@ -1,5 +1,5 @@
-#ifndef GG_PLANNERS_STATE_ADAPTER_H_
-#define GG_PLANNERS_STATE_ADAPTER_H_
+#ifndef GG_PLANNERS_SUPPORT_STATE_ADAPTER_H_
+#define GG_PLANNERS_SUPPORT_STATE_ADAPTER_H_
 
 #include <ompl/base/StateSpace.h>
 
@@ -35,4 +35,4 @@ class StateAdapter {
 
 }  // namespace gg::planners
 
-#endif  // GG_PLANNERS_STATE_ADAPTER_H_
+#endif  // GG_PLANNERS_SUPPORT_STATE_ADAPTER_H_

@@ -1,5 +1,5 @@
-#ifndef GG_PLANNERS_NODE_GRID_H_
-#define GG_PLANNERS_NODE_GRID_H_
+#ifndef GG_PLANNERS_SUPPORT_NODE_GRID_H_
+#define GG_PLANNERS_SUPPORT_NODE_GRID_H_
 
 #include <cstddef>
 #include <vector>
@@ -75,4 +75,4 @@ class NodeGrid {
 
 }  // namespace gg::planners
 
-#endif  // GG_PLANNERS_NODE_GRID_H_
+#endif  // GG_PLANNERS_SUPPORT_NODE_GRID_H_
