@@ -11,7 +11,8 @@ function(gg_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${name} PRIVATE GG_SHARED_DATA_DIR="${GG_SHARED_DATA_DIR}"
-                                             GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+                                             GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+                                             GG_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
   gg_set_target_properties(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
@@ -22,10 +23,15 @@ gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer
                                  world/test_railing_alcove.cpp
             DEPS gg::world gg::config gg::sensor gg_octomap)
 gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
+                                   explore/test_global_stage.cpp
             DEPS gg::explore gg::config)
 gg_add_test(test_gg_bench SOURCES bench/test_benchmark_log.cpp bench/test_planner_problem.cpp
-            bench/test_campaign_sweep.cpp
-            DEPS gg::bench gg::config)
+            bench/test_campaign_sweep.cpp bench/test_campaign_runner.cpp
+            bench/test_coverage_logs.cpp
+            DEPS gg::bench gg::campaign gg::config yaml-cpp)
+# The run files and their one definition (docs/metrics.schema.json, read with yaml-cpp).
+gg_add_test(test_gg_explore_output SOURCES explore/test_explore_output.cpp
+            DEPS gg::explore yaml-cpp)
 # Whole explorations of a small world: an integration test (too slow for the sanitizer pass).
 add_executable(test_gg_explorer explore/test_explorer.cpp)
 target_link_libraries(test_gg_explorer PRIVATE gg::explore gg::config GTest::gtest_main)

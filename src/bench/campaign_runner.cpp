@@ -8,12 +8,12 @@
 #include <thread>
 #include <vector>
 
-#include "spawn_process.h"
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include "gg/bench/spawn_process.h"
 #include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 

@@ -8,12 +8,12 @@
 #include <map>
 #include <sstream>
 
-#include "spawn_process.h"
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include "gg/bench/campaign_runner.h"
+#include "gg/bench/spawn_process.h"
 #include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 #include "gg/config/explore_loader.h"
@@ -60,48 +60,39 @@ std::string cpuInfo() {
   return model.empty() ? "unknown" : model + " (" + std::to_string(cores) + " logical cores)";
 }
 
-// A number of metrics.json (null: the empty value, SQL NULL).
-std::string real(const YAML::Node& n) {
+// The value of one metrics.json node as the log's text for a column of `type` (BOOLEAN, INTEGER,
+// REAL or TEXT); null or absent: the empty value, SQL NULL.
+std::string columnValue(const YAML::Node& n, const std::string& type) {
   if (!n || n.IsNull()) return "";
-  return formatReal(n.as<double>());
+  if (type == "BOOLEAN") return n.as<bool>() ? "1" : "0";
+  if (type == "INTEGER") return std::to_string(n.as<long long>());
+  if (type == "REAL") return formatReal(n.as<double>());
+  return n.as<std::string>();
 }
-std::string integer(const YAML::Node& n) {
-  if (!n || n.IsNull()) return "";
-  return std::to_string(n.as<long long>());
+
+// The node at a dotted path of `node`; a null node when a part is missing. (Walking with one
+// Node variable would not do: assigning a yaml-cpp node overwrites the node it refers to.)
+YAML::Node atPath(const YAML::Node& node, const std::string& path) {
+  const std::size_t dot = path.find('.');
+  const std::string head = path.substr(0, dot);
+  if (!node.IsMap() || !node[head]) return YAML::Node();
+  const YAML::Node child = node[head];
+  return dot == std::string::npos ? child : atPath(child, path.substr(dot + 1));
 }
 
 void addMetrics(const std::string& dir, LogRun& run) {
   const fs::path p = fs::path(dir) / "metrics.json";
   if (!fs::exists(p)) return;
-  YAML::Node m;
   try {
-    m = YAML::LoadFile(p.string());
+    const YAML::Node m = YAML::LoadFile(p.string());
+    for (const MetricColumn& c : metricColumns()) {
+      const YAML::Node n = atPath(m, c.path);
+      const std::string column = c.column;
+      run.values[column] = columnValue(n, column.substr(column.rfind(' ') + 1));
+    }
   } catch (const std::exception& e) {
     throw InputError(p.string() + ": corrupt metrics (" + e.what() + ")");
   }
-  auto& v = run.values;
-  v["completed BOOLEAN"] = m["completed"].as<bool>() ? "1" : "0";
-  v["termination_reason TEXT"] = m["termination_reason"].as<std::string>();
-  v["sim_time REAL"] = real(m["sim_time_s"]);
-  v["time_to_95 REAL"] = real(m["time_to_95_s"]);
-  v["time_to_99 REAL"] = real(m["time_to_99_s"]);
-  v["distance REAL"] = real(m["distance_m"]);
-  v["observed_coverage REAL"] = real(m["observed_coverage"]);
-  v["floor_coverage REAL"] = real(m["floor_coverage"]);
-  v["graph_reach REAL"] = real(m["graph_reach"]);
-  v["explored_volume REAL"] = real(m["explored_volume_m3"]);
-  v["collisions INTEGER"] = integer(m["collisions"]);
-  v["iterations INTEGER"] = integer(m["iterations"]);
-  v["global_relocations INTEGER"] = integer(m["global_relocations"]);
-  v["watchdog_relocations INTEGER"] = integer(m["watchdog_relocations"]);
-  const YAML::Node w = m["wall"];
-  v["sim_speed REAL"] = real(w["sim_speed"]);
-  v["scan_time REAL"] = real(w["scan_ms"]["mean"]);
-  v["tree_time REAL"] = real(w["tree_ms"]["mean"]);
-  // The deciding gain's hull + gain on the final tree of each iteration, and the other gain's on
-  // the same tree (--shadow-gain): their ratio is the paper's per-iteration gain-time figure.
-  v["gain_time REAL"] = real(w["final_gain_ms"]["mean"]);
-  v["shadow_gain_time REAL"] = real(w["shadow_gain_ms"]["mean"]);
 }
 
 void addProgress(const std::string& dir, double period, LogRun& run) {
@@ -154,6 +145,34 @@ bool sweepIsNumeric(const Campaign& c, const std::string& key) {
 }
 
 }  // namespace
+
+const std::vector<MetricColumn>& metricColumns() {
+  // docs/metrics.schema.json's "x-db" annotations, in the schema's order (a unit test compares
+  // the two). The deciding gain's hull + gain on the final tree of each iteration and the other
+  // gain's on the same tree (--shadow-gain) give the paper's per-iteration gain-time ratio.
+  static const std::vector<MetricColumn> columns = {
+      {"completed", "completed BOOLEAN"},
+      {"termination_reason", "termination_reason TEXT"},
+      {"sim_time_s", "sim_time REAL"},
+      {"time_to_95_s", "time_to_95 REAL"},
+      {"time_to_99_s", "time_to_99 REAL"},
+      {"distance_m", "distance REAL"},
+      {"observed_coverage", "observed_coverage REAL"},
+      {"floor_coverage", "floor_coverage REAL"},
+      {"graph_reach", "graph_reach REAL"},
+      {"explored_volume_m3", "explored_volume REAL"},
+      {"collisions", "collisions INTEGER"},
+      {"iterations", "iterations INTEGER"},
+      {"global_relocations", "global_relocations INTEGER"},
+      {"watchdog_relocations", "watchdog_relocations INTEGER"},
+      {"wall.sim_speed", "sim_speed REAL"},
+      {"wall.scan_ms.mean", "scan_time REAL"},
+      {"wall.tree_ms.mean", "tree_time REAL"},
+      {"wall.final_gain_ms.mean", "gain_time REAL"},
+      {"wall.shadow_gain_ms.mean", "shadow_gain_time REAL"},
+  };
+  return columns;
+}
 
 std::string benchmarkVersion() {
   return std::string("graphgain-") + GG_VERSION + "_ompl-" + GG_OMPL_VERSION;

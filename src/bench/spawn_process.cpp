@@ -1,4 +1,4 @@
-#include "spawn_process.h"
+#include "gg/bench/spawn_process.h"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -16,6 +16,16 @@ struct CoverageLogs {
   std::vector<std::string> missing;  ///< Run ids without a record in any root.
 };
 
+/// One figure of a run's metrics.json that becomes a run column of coverage.db.
+struct MetricColumn {
+  const char* path;    ///< Dotted path in metrics.json, e.g. "wall.final_gain_ms.mean".
+  const char* column;  ///< The log's column with its type, e.g. "gain_time REAL".
+};
+
+/// The metrics.json figures that coverage.db holds per run: the "x-db" annotations of
+/// docs/metrics.schema.json, the one definition of metrics.json (a unit test checks both ways).
+const std::vector<MetricColumn>& metricColumns();
+
 /// Collects the recorded runs of `campaign` from the campaign directories `roots` (each with a
 /// `runs/` tree; the first root holding a run's record wins, so shard outputs merge). Run
 /// properties are the run's status, wall time and memory, and the figures of its metrics.json

@@ -1,5 +1,5 @@
-#ifndef GG_SRC_BENCH_SPAWN_PROCESS_H_
-#define GG_SRC_BENCH_SPAWN_PROCESS_H_
+#ifndef GG_BENCH_SPAWN_PROCESS_H_
+#define GG_BENCH_SPAWN_PROCESS_H_
 
 #include <string>
 #include <vector>
@@ -14,4 +14,4 @@ pid_t spawnProcess(std::vector<std::string> args, const std::string& log_path);
 
 }  // namespace gg::bench
 
-#endif  // GG_SRC_BENCH_SPAWN_PROCESS_H_
+#endif  // GG_BENCH_SPAWN_PROCESS_H_
