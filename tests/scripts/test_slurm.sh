@@ -127,7 +127,9 @@ trap 'echo "FAIL: test_slurm: terminated (SIGTERM)" >&2; exit 143' TERM
 
 # 0. The script refuses an array that is not 1-N (task ids would not be shards 1..N), before
 #    anything runs: run as a plain script with the variables Slurm sets for --array=0-1.
-if bad=$(env CAMPAIGN="$campaign" OUT="$out/bad_array" GRAPHGAIN=/bin/false SLURM_ARRAY_TASK_ID=1          SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=1 SLURM_ARRAY_TASK_COUNT=2          bash "$src/scripts/slurm_campaign.sbatch" 2>&1); then
+if bad=$(env CAMPAIGN="$campaign" OUT="$out/bad_array" GRAPHGAIN=/bin/false SLURM_ARRAY_TASK_ID=1 \
+           SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=1 SLURM_ARRAY_TASK_COUNT=2 \
+           bash "$src/scripts/slurm_campaign.sbatch" 2>&1); then
   fail "slurm_campaign.sbatch accepted the array 0-1"
 fi
 grep -q -- "--array=1-N" <<<"$bad" || fail "slurm_campaign.sbatch on the array 0-1 said: $bad"
