@@ -36,18 +36,45 @@ for f in trajectory.csv iterations.csv coverage.csv snapshots/iter_00002/nodes.c
   cmp -s "$out/a/$f" "$out/b/$f" || fail "$f differs between two runs of one seed"
 done
 
-# 2. SIGINT stops cleanly and writes partial results marked as such.
-"$gg" explore --config "$src/configs/explore/railing_room.yaml" --out "$out/int" --no-pictures \
+# 2. SIGINT stops cleanly and writes partial results marked as such. The signal goes when the run
+#    reports its 50th iteration (its progress line on stderr), not after some wall time: the world
+#    (indoor_corridors) takes about 850 iterations and 2300 s simulated to explore, so no machine
+#    finishes the run in the moment the signal takes, and none reaches the signal too early.
+"$gg" explore --config "$src/configs/explore/indoor_corridors.yaml" --out "$out/int" --no-pictures \
   >"$out/int.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 100); do [ -s "$out/int/top/truth.png" ] && break; sleep 0.1; done
-sleep 2
+until grep -q 'iteration 50, ' "$out/int.log"; do
+  kill -0 "$pid" 2>/dev/null || { wait "$pid"; fail "the run ended ($?) before its 50th iteration: $(cat "$out/int.log")"; }
+  sleep 0.1
+done
 kill -INT "$pid"
 wait "$pid"; rc=$?
 [ "$rc" -eq 130 ] || fail "SIGINT exit status $rc, expected 130: $(cat "$out/int.log")"
-grep -q '"completed": false' "$out/int/metrics.json" || fail "interrupted run not marked incomplete"
-grep -q '"termination_reason": "interrupted"' "$out/int/metrics.json" || fail "no interrupted reason"
-[ -s "$out/int/trajectory.csv" ] || fail "interrupted run lost its trajectory"
+grep -q 'interrupted; partial results' "$out/int.log" || fail "no interrupted message: $(cat "$out/int.log")"
+for f in metrics.json coverage.csv trajectory.csv iterations.csv phase_times.csv map.bt top/map.png; do
+  [ -s "$out/int/$f" ] || fail "interrupted run lacks $f"
+done
+find "$out/int" -name '*.tmp' | grep -q . && fail "the interrupted run left a temporary file"
+# The files are complete and agree: every iteration is a row, and the coverage and the trajectory
+# end at the run's final time, past the 50th iteration's report.
+reported=$(sed -n 's/.*sim \([0-9.]*\) s, .*iteration 50, .*/\1/p' "$out/int.log" | head -1)
+/usr/bin/python3 - "$out/int" "$reported" <<'PY' || fail "interrupted run's files"
+import csv, json, os, sys
+d, reported = sys.argv[1], float(sys.argv[2])
+m = json.load(open(os.path.join(d, "metrics.json")))
+assert m["completed"] is False and m["termination_reason"] == "interrupted", m
+rows = lambda f: list(csv.DictReader(open(os.path.join(d, f))))
+it, cov, traj = rows("iterations.csv"), rows("coverage.csv"), rows("trajectory.csv")
+assert m["iterations"] > 50 and len(it) == m["iterations"], (m["iterations"], len(it))
+assert [int(r["iteration"]) for r in it] == list(range(len(it))), "iterations.csv not whole"
+assert len(rows("phase_times.csv")) == len(it), "phase_times.csv rows"
+sim = m["sim_time_s"]
+assert reported <= sim, (reported, sim)
+assert abs(float(cov[-1]["t_s"]) - sim) < 0.006, (cov[-1], sim)
+assert abs(float(traj[-1]["t_s"]) - sim) < 0.006, (traj[-1], sim)
+assert abs(float(cov[-1]["observed"]) - m["observed_coverage"]) < 1e-6, (cov[-1], m)
+assert 0.0 < m["observed_coverage"] <= 1.0, m["observed_coverage"]
+PY
 
 # 3. Bad input: a clear message, exit status 2, nothing that looks complete.
 check_bad() {  # name, expected message part
