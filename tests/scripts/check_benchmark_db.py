@@ -14,7 +14,21 @@
                                                      columns and progress rows.
   check_benchmark_db.py same_rrg DB_A DB_B           ExplorationRRG's runs have the same graph,
                                                      failures and best gain in both.
+  check_benchmark_db.py values DB [ROOT...]          Every exploration run's values: coverages in
+                                                     [0, 1], t95 <= t99 <= sim time, graph reach
+                                                     present, status, termination and final values
+                                                     as the run's metrics.json says (read from
+                                                     ROOT/runs/<experiment>/<method>_s<seed>; ROOT
+                                                     defaults to DB's folder), progress in range
+                                                     and ending at the run's final state.
+  check_benchmark_db.py report DB SUMMARY_MD         scripts/report's Graph/Unknown ratios and runs
+                                                     by status, recomputed from DB in SQL, match
+                                                     SUMMARY_MD to its printed precision.
 """
+import json
+import math
+import os
+import re
 import sqlite3
 import sys
 
@@ -147,6 +161,191 @@ def same(a, b):
     print("%s and %s hold the same %d runs" % (a, b, len(ra)))
 
 
+# ompl_benchmark_statistics' status values (its enums table) for an exploration run.
+EXACT, APPROXIMATE, TIMEOUT, CRASH = 6, 5, 4, 7
+EXPLORED_OUT = ("no_candidates", "returned_home")  # the ends that count as the exact solution
+# Run column: metrics.json key, for the values the database copies from metrics.json.
+FROM_METRICS = {"observed_coverage": "observed_coverage", "floor_coverage": "floor_coverage",
+                "graph_reach": "graph_reach", "explored_volume": "explored_volume_m3",
+                "distance": "distance_m", "sim_time": "sim_time_s", "time_to_95": "time_to_95_s",
+                "time_to_99": "time_to_99_s", "collisions": "collisions",
+                "iterations": "iterations"}
+
+
+def as_logged(v):
+    """A metrics.json number as the log carries it (bench::formatReal, %.10g) and the database
+    reads it back: the exact value the database must hold."""
+    if v is None:
+        return None
+    if isinstance(v, bool) or isinstance(v, int):
+        return int(v)
+    return float("%.10g" % v)
+
+
+def run_dir(roots, experiment, planner, seed):
+    method = {"geometric_GraphGain": "graph", "geometric_UnknownGain": "unknown"}[planner]
+    for root in roots:
+        d = os.path.join(root, "runs", experiment, "%s_s%d" % (method, seed))
+        if os.path.isdir(d):
+            return d
+    return None
+
+
+def values(path, roots):
+    db = sqlite3.connect(path)
+    db.row_factory = sqlite3.Row
+    q = ("SELECT e.name AS experiment, p.name AS planner, r.* FROM runs r JOIN experiments e ON "
+         "r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id")
+    runs = db.execute(q).fetchall()
+    assert runs, "%s: no runs" % path
+    for r in runs:
+        name = "%s: run %d (%s, %s, seed %s)" % (path, r["id"], r["experiment"], r["planner"],
+                                                r["seed"])
+        for c in ("observed_coverage", "floor_coverage", "graph_reach"):
+            v = r[c]
+            assert v is None or 0.0 <= v <= 1.0, "%s: %s %r outside [0, 1]" % (name, c, v)
+        t95, t99, sim = r["time_to_95"], r["time_to_99"], r["sim_time"]
+        if t99 is not None:
+            assert sim is not None and 0.0 <= t99 <= sim, "%s: t99 %r beyond sim time %r" % (
+                name, t99, sim)
+            assert t95 is not None and t95 <= t99, "%s: t95 %r, t99 %r" % (name, t95, t99)
+        if t95 is not None:
+            assert sim is not None and 0.0 <= t95 <= sim, "%s: t95 %r beyond sim time %r" % (
+                name, t95, sim)
+        obs = r["observed_coverage"]
+        # Every coverage sample sets the first time it reaches 95 % and 99 %, and the final
+        # coverage is a sample.
+        if obs is not None and obs >= 0.99 + 1e-9:
+            assert t99 is not None, "%s: observed coverage %r without t99" % (name, obs)
+        if obs is not None and obs >= 0.95 + 1e-9:
+            assert t95 is not None, "%s: observed coverage %r without t95" % (name, obs)
+        assert r["solved"] == (1 if r["status"] == EXACT else 0), "%s: solved %r with status %r" % (
+            name, r["solved"], r["status"])
+        d = run_dir(roots, r["experiment"], r["planner"], r["seed"])
+        assert d is not None, "%s: no run folder under %s" % (name, roots)
+        mp = os.path.join(d, "metrics.json")
+        if r["status"] in (EXACT, APPROXIMATE):
+            assert os.path.isfile(mp), "%s: status %d without %s" % (name, r["status"], mp)
+            assert r["graph_reach"] is not None, "%s: no graph reach" % name
+        if not os.path.isfile(mp):
+            # A crash or a timeout before metrics.json: nothing of the run's values was copied.
+            assert r["status"] in (TIMEOUT, CRASH), "%s: status %r without metrics.json" % (
+                name, r["status"])
+            for c in list(FROM_METRICS) + ["termination_reason", "completed"]:
+                assert r[c] is None, "%s: %s %r without metrics.json" % (name, c, r[c])
+            continue
+        m = json.load(open(mp))
+        if r["status"] in (EXACT, APPROXIMATE):
+            assert m["completed"] is True, "%s: status %d, metrics not completed" % (
+                name, r["status"])
+            want = EXACT if m["termination_reason"] in EXPLORED_OUT else APPROXIMATE
+            assert r["status"] == want, "%s: status %d, but metrics.json ended as %s" % (
+                name, r["status"], m["termination_reason"])
+        assert r["termination_reason"] == m["termination_reason"], (
+            "%s: termination_reason %r, metrics.json %r" % (name, r["termination_reason"],
+                                                           m["termination_reason"]))
+        assert r["completed"] == (1 if m["completed"] else 0), "%s: completed %r, metrics %r" % (
+            name, r["completed"], m["completed"])
+        for c, k in FROM_METRICS.items():
+            assert r[c] == as_logged(m.get(k)), "%s: %s %r, metrics.json %s %r" % (
+                name, c, r[c], k, m.get(k))
+        prog = db.execute("SELECT time, observed_coverage FROM progress WHERE runid = ? "
+                          "ORDER BY time", (r["id"],)).fetchall()
+        assert prog, "%s: no progress" % name
+        for t, o in prog:
+            assert 0.0 <= t <= sim + 0.005, "%s: progress at %r beyond sim time %r" % (name, t, sim)
+            assert o is not None and 0.0 <= o <= 1.0, "%s: progress coverage %r at %r" % (
+                name, o, t)
+        # The last sample is the run's final state (coverage.csv: 2 decimals of time, 6 of
+        # coverage).
+        t, o = prog[-1]
+        assert abs(t - sim) <= 0.005 + 1e-9, "%s: progress ends at %r, sim time %r" % (name, t, sim)
+        assert abs(o - obs) <= 5e-7 + 1e-12, "%s: progress ends at coverage %r, final %r" % (
+            name, o, obs)
+    print("%s: values ok, %d runs" % (path, len(runs)))
+
+
+def recomputed_ratios(db):
+    """Per world, what scripts/report's Graph/Unknown table must show, computed in SQL: the
+    ratios of the means over runs, and the mean over runs of each run's gain time on the same
+    trees (Graph Gain's over Unknown Gain's, from the run's own and its shadow gain time)."""
+    out = {}
+    worlds = [w for (w,) in db.execute("SELECT name FROM experiments ORDER BY id")]
+    for w in worlds:
+        row = {}
+        for c in ("observed_coverage", "sim_time", "distance"):
+            a, b = (db.execute("SELECT AVG(r.%s) FROM runs r JOIN experiments e ON "
+                               "r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
+                               "WHERE e.name = ? AND p.name = ?" % c,
+                               (w, "geometric_" + m)).fetchone()[0]
+                    for m in ("GraphGain", "UnknownGain"))
+            row[c] = (a / b, 3) if a is not None and b else None
+        same = db.execute(
+            "SELECT 100.0 * AVG(CASE p.name WHEN 'geometric_GraphGain' THEN "
+            "r.gain_time / r.shadow_gain_time ELSE r.shadow_gain_time / r.gain_time END) "
+            "FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON "
+            "r.plannerid = p.id WHERE e.name = ? AND r.gain_time <> 0 AND "
+            "r.shadow_gain_time <> 0 AND p.name IN ('geometric_GraphGain', "
+            "'geometric_UnknownGain')", (w,)).fetchone()[0]
+        row["same_trees"] = (same, 1) if same is not None else None
+        out[w] = row
+    return out
+
+
+def table(text, heading):
+    """The rows (lists of cells) of the first table after the line `heading` in markdown."""
+    lines = text.splitlines()
+    assert heading in lines, "no section %r" % heading
+    rows = []
+    for line in lines[lines.index(heading) + 1:]:
+        if line.startswith("|"):
+            rows.append([c.strip() for c in line.strip().strip("|").split("|")])
+        elif rows:
+            break
+    assert len(rows) >= 2, "section %r has no table" % heading
+    return rows[2:]  # past the header and the |---| line
+
+
+def printed_matches(cell, want, what):
+    if want is None:
+        assert cell == "–", "%s: report prints %r, the database gives none" % (what, cell)
+        return
+    value, digits = want
+    m = re.fullmatch(r"(-?\d+(?:\.\d+)?)( %)?", cell)
+    assert m, "%s: report prints %r, the database gives %.6f" % (what, cell, value)
+    assert len(m.group(1).split(".")[1] if "." in m.group(1) else "") == digits, (
+        "%s: %r is not printed to %d decimals" % (what, cell, digits))
+    # To the printed precision: the printed number is the value rounded (half a unit of its last
+    # digit, and a little for the two sums' different rounding).
+    assert abs(float(m.group(1)) - value) <= 0.5 * 10 ** -digits + 1e-9, (
+        "%s: report prints %s, the database gives %.6f" % (what, cell, value))
+
+
+def report(path, summary_path):
+    db = sqlite3.connect(path)
+    text = open(summary_path).read()
+    want = recomputed_ratios(db)
+    rows = {r[0]: r for r in table(text, "## Graph Gain / Unknown Gain")}
+    assert sorted(rows) == sorted(want), "%s: ratio rows for %s, database worlds %s" % (
+        summary_path, sorted(rows), sorted(want))
+    for w, v in want.items():
+        cells = rows[w]
+        for i, k in enumerate(("same_trees", "observed_coverage", "sim_time", "distance")):
+            printed_matches(cells[1 + i], v[k], "%s: %s %s ratio" % (summary_path, w, k))
+    # Runs by status: the count of each status per world and method.
+    status_cols = [6, 5, 4, 7, 1]
+    for cells in table(text, "## Runs by status"):
+        w, m = cells[0], cells[1]
+        for i, s in enumerate(status_cols):
+            n = db.execute("SELECT COUNT(*) FROM runs r JOIN experiments e ON r.experimentid = "
+                           "e.id JOIN plannerConfigs p ON r.plannerid = p.id WHERE e.name = ? "
+                           "AND p.name = ? AND r.status = ?",
+                           (w, "geometric_" + m, s)).fetchone()[0]
+            assert cells[2 + i] == str(n), "%s: %s %s: %s runs of status %d, database %d" % (
+                summary_path, w, m, cells[2 + i], s, n)
+    print("%s: the report's ratios and status counts match %s" % (summary_path, path))
+
+
 if __name__ == "__main__":
     try:
         if sys.argv[1] == "schema":
@@ -157,6 +356,10 @@ if __name__ == "__main__":
             runtime(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:])
         elif sys.argv[1] == "same_rrg":
             same_rrg(sys.argv[2], sys.argv[3])
+        elif sys.argv[1] == "values":
+            values(sys.argv[2], sys.argv[3:] or [os.path.dirname(os.path.abspath(sys.argv[2]))])
+        elif sys.argv[1] == "report":
+            report(sys.argv[2], sys.argv[3])
         else:
             raise SystemExit(__doc__)
     except AssertionError as e:
