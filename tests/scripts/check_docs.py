@@ -33,8 +33,9 @@ LOADER_SECTIONS = {
     "campaign_loader.cpp": "Campaigns",
     "planner_bench_loader.cpp": "Planner benchmarks",
 }
-# Loader sources that read no keys of their own (the strict reader itself).
-NO_KEYS = {"yaml_reader.cpp"}
+# Sources in src/config/ that read no keys of their own: the strict reader itself, and the
+# printer of `explore --print-config`, whose output the defaults check (3.) compares instead.
+NO_KEYS = {"yaml_reader.cpp", "explore_printer.cpp"}
 # The fewest distinct keys each extraction must find. A refactor that breaks the patterns below
 # would otherwise find nothing and pass vacuously; these floors sit well below today's counts.
 MIN_KEYS = {
