@@ -342,6 +342,13 @@ def check_defaults(root, doc, graphgain):
         problems.append("defaults: --print-config printed only %d keys (at least %d expected)"
                         % (len(flat), MIN_KEYS["print-config"]))
     rows = doc_sections(doc).get(LOADER_SECTIONS["explore_loader.cpp"], {})
+    printed_keys = {k for k, _ in flat}
+    for key in sorted(rows):
+        # Every documented key but the optional start override must be printed: --print-config
+        # promises the effective config with every key.
+        if key.split(".")[0] != "start" and key not in printed_keys:
+            problems.append("defaults: `%s` is documented in docs/configuration.md but "
+                            "--print-config does not print it" % key)
     for key, value in flat:
         if key == "world":
             continue  # the path given, not a default
