@@ -32,7 +32,7 @@ gg_add_library(sensor
   PUBLIC_DEPS gg::world)
 
 gg_add_library(io
-  SOURCES io/png_writer.cpp io/top_view.cpp io/canvas.cpp
+  SOURCES io/png_writer.cpp io/top_view.cpp io/canvas.cpp io/bitmap_font.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common gg::world)
 

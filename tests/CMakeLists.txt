@@ -39,7 +39,7 @@ target_compile_definitions(test_gg_explorer PRIVATE GG_TESTS_DATA_DIR="${CMAKE_C
                                                    GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 gg_set_target_properties(test_gg_explorer)
 gtest_discover_tests(test_gg_explorer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 600)
-gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp io/test_canvas.cpp DEPS gg::io)
+gg_add_test(test_gg_io SOURCES io/test_png_writer.cpp io/test_canvas.cpp io/test_bitmap_font.cpp DEPS gg::io)
 gg_add_test(test_gg_sensor SOURCES sensor/test_lidar.cpp DEPS gg::sensor gg::config gg_octomap)
 
 # The command-line tool on every built-in world, and its refusal of bad input (non-zero exit).
