@@ -16,11 +16,13 @@
                                                      failures and best gain in both.
   check_benchmark_db.py values DB [ROOT...]          Every exploration run's values: coverages in
                                                      [0, 1], t95 <= t99 <= sim time, graph reach
-                                                     present, status, termination and final values
-                                                     as the run's metrics.json says (read from
-                                                     ROOT/runs/<experiment>/<method>_s<seed>; ROOT
-                                                     defaults to DB's folder), progress in range
-                                                     and ending at the run's final state.
+                                                     present, status as the run's metrics.json
+                                                     says, and every column copied from it (those
+                                                     docs/metrics.schema.json's x-db names) equal
+                                                     to it (read from ROOT/runs/<experiment>/
+                                                     <method>_s<seed>; ROOT defaults to DB's
+                                                     folder), progress in range and ending at the
+                                                     run's final state.
   check_benchmark_db.py report DB SUMMARY_MD         scripts/report's Graph/Unknown ratios and runs
                                                      by status, recomputed from DB in SQL, match
                                                      SUMMARY_MD to its printed precision.
@@ -164,12 +166,32 @@ def same(a, b):
 # ompl_benchmark_statistics' status values (its enums table) for an exploration run.
 EXACT, APPROXIMATE, TIMEOUT, CRASH = 6, 5, 4, 7
 EXPLORED_OUT = ("no_candidates", "returned_home")  # the ends that count as the exact solution
-# Run column: metrics.json key, for the values the database copies from metrics.json.
-FROM_METRICS = {"observed_coverage": "observed_coverage", "floor_coverage": "floor_coverage",
-                "graph_reach": "graph_reach", "explored_volume": "explored_volume_m3",
-                "distance": "distance_m", "sim_time": "sim_time_s", "time_to_95": "time_to_95_s",
-                "time_to_99": "time_to_99_s", "collisions": "collisions",
-                "iterations": "iterations"}
+SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs",
+                      "metrics.schema.json")
+
+
+def copied_columns():
+    """The run columns the database copies from metrics.json, as docs/metrics.schema.json's
+    'x-db' says: {column: (type, path of keys in metrics.json, field or None)}."""
+    out = {}
+
+    def walk(props, path):
+        for key, p in props.items():
+            if "x-db" in p:
+                name, kind = p["x-db"]["column"].split()
+                out[name] = (kind, path + [key], p["x-db"].get("field"))
+            walk(p.get("properties", {}), path + [key])
+    walk(json.load(open(SCHEMA))["properties"], [])
+    assert "graph_reach" in out and "observed_coverage" in out, "%s: %s" % (SCHEMA, sorted(out))
+    return out
+
+
+def metric(m, path, field):
+    for key in path:
+        m = m.get(key) if isinstance(m, dict) else None
+    if field is not None:
+        m = m.get(field) if isinstance(m, dict) else None
+    return m
 
 
 def as_logged(v):
@@ -177,6 +199,8 @@ def as_logged(v):
     reads it back: the exact value the database must hold."""
     if v is None:
         return None
+    if isinstance(v, str):
+        return v
     if isinstance(v, bool) or isinstance(v, int):
         return int(v)
     return float("%.10g" % v)
@@ -198,6 +222,7 @@ def values(path, roots):
          "r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id")
     runs = db.execute(q).fetchall()
     assert runs, "%s: no runs" % path
+    copied = copied_columns()
     for r in runs:
         name = "%s: run %d (%s, %s, seed %s)" % (path, r["id"], r["experiment"], r["planner"],
                                                 r["seed"])
@@ -231,7 +256,7 @@ def values(path, roots):
             # A crash or a timeout before metrics.json: nothing of the run's values was copied.
             assert r["status"] in (TIMEOUT, CRASH), "%s: status %r without metrics.json" % (
                 name, r["status"])
-            for c in list(FROM_METRICS) + ["termination_reason", "completed"]:
+            for c in copied:
                 assert r[c] is None, "%s: %s %r without metrics.json" % (name, c, r[c])
             continue
         m = json.load(open(mp))
@@ -241,14 +266,12 @@ def values(path, roots):
             want = EXACT if m["termination_reason"] in EXPLORED_OUT else APPROXIMATE
             assert r["status"] == want, "%s: status %d, but metrics.json ended as %s" % (
                 name, r["status"], m["termination_reason"])
-        assert r["termination_reason"] == m["termination_reason"], (
-            "%s: termination_reason %r, metrics.json %r" % (name, r["termination_reason"],
-                                                           m["termination_reason"]))
-        assert r["completed"] == (1 if m["completed"] else 0), "%s: completed %r, metrics %r" % (
-            name, r["completed"], m["completed"])
-        for c, k in FROM_METRICS.items():
-            assert r[c] == as_logged(m.get(k)), "%s: %s %r, metrics.json %s %r" % (
-                name, c, r[c], k, m.get(k))
+        # Every value the database copies (the wall-clock ones too: the same metrics.json).
+        for c, (_, keys, field) in copied.items():
+            v = metric(m, keys, field)
+            want = as_logged(v)
+            key = ".".join(keys + ([field] if field else []))
+            assert r[c] == want, "%s: %s %r, metrics.json %s %r" % (name, c, r[c], key, v)
         prog = db.execute("SELECT time, observed_coverage FROM progress WHERE runid = ? "
                           "ORDER BY time", (r["id"],)).fetchall()
         assert prog, "%s: no progress" % name
