@@ -1,7 +1,9 @@
 // ExplorationRRG's declared parameters behave as OMPL's ParamSet promises: what getParams()
 // reports, setParams() takes back unchanged, and every value inside a declared range hint is
-// accepted and read back. Also the explicit mode and the goal vertex of goal mode.
+// accepted and read back. Also the explicit mode, the goal vertex of goal mode, and that a
+// planner made to check parameters does not start OMPL's random number generation.
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <string>
@@ -14,8 +16,10 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "gg/planners/exploration_rrg.h"
+#include "gg/planners/local_stage.h"
 
 namespace gg::planners {
 namespace {
@@ -144,6 +148,36 @@ TEST_F(ParametersTest, GoalModeExportsTheSolutionEndAsGoalVertex) {
   ob::PlannerData empty(ss->getSpaceInformation());
   ss->getPlanner()->getPlannerData(empty);
   EXPECT_EQ(empty.numGoalVertices(), 0u);
+}
+
+// Counts OMPL's error messages (the late-seed complaint is one).
+class ErrorCounter : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& /*text*/, ompl::msg::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level == ompl::msg::LOG_ERROR) ++errors;
+  }
+  int errors = 0;
+};
+
+TEST_F(ParametersTest, ConstructingAPlannerLeavesOmplsSeedSettable) {
+  // OMPL takes a seed only before its first generator exists, process-wide: the check runs in a
+  // fresh process (the threadsafe death-test style re-executes this test alone).
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        // What loading a config with planner parameters does before `bench planner` seeds.
+        validatePlannerParams({{"min_vertex_spacing", "0.8"}});
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        space->setBounds(0.0, 1.0);
+        ExplorationRRG planner(std::make_shared<ob::SpaceInformation>(space));
+        ErrorCounter counter;
+        ompl::msg::useOutputHandler(&counter);
+        ompl::RNG::setSeed(5);
+        ompl::msg::restorePreviousOutputHandler();
+        std::exit(counter.errors == 0 && ompl::RNG::getSeed() == 5 ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace
