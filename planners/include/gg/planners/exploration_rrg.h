@@ -75,21 +75,21 @@ inline constexpr unsigned long kDsvpAttemptGuardFactor = 1000;
 /// - Exploration mode (Mode::kExploration; needs a ranker, see setRanker(): solve() reports
 ///   OMPL_ERROR and returns PlannerStatus::ABORT without one): DSVP's rules. With graphgain's
 ///   classifier and a RealVector(2|3)/SE2 space the graph is planar: nearest neighbours and
-///   extensions use x, y only and the terrain decides each node's height. Connection radius 3 x
-///   max_extension (DSVP: 3 m, kDsvpConnectionFactor). The graph's path metric is the 3-D distance
-///   between node positions, the ranker's metric; the shortest paths go to the ranker in
+///   extensions use x, y only and the terrain decides each node's height. Connection radius
+///   kDsvpConnectionFactor x max_extension (DSVP: 3 m). The graph's path metric is the 3-D
+///   distance between node positions, the ranker's metric; the shortest paths go to the ranker in
 ///   ExplorationTree::path_predecessor, so the returned path is the path it scored.
 /// - Goal mode (Mode::kGoal; a ranker, if set, is not used): an RRG on the whole space with the
-/// state space's own distance() and
-///   interpolate() (SE2 rotations and R^3 heights are reached exactly), goal bias, no minimum
-///   extension or vertex spacing. Connections use PRM*'s k-nearest rule
-///   k = ceil(e (1 + 1/d) ln n) (d = the space's dimension, n = graph size; the rule of OMPL's
-///   PRM* and RRT*'s k-nearest variant), so the neighbourhood shrinks with the graph. They are
-///   made lazily (LazyPRM's idea), because growth must cost what RRT's does: when a solution is
-///   extracted, the nodes of the tree path to the goal node get their k nearest neighbours as
-///   candidate edges, the shortest path over tree and candidate edges is computed, and only its
-///   candidate edges are motion-checked; if one is invalid, the shortest path over validated
-///   edges (the tree's included) is returned. PlannerData exports the validated edges only.
+///   state space's own distance() and interpolate() (SE2 rotations and R^3 heights are reached
+///   exactly), goal bias, no minimum extension or vertex spacing. Connections use PRM*'s
+///   k-nearest rule k = ceil(e (1 + 1/d) ln n) (d = the space's dimension, n = graph size; the rule
+///   of OMPL's PRM* and RRT*'s k-nearest variant), so the neighbourhood shrinks with the graph.
+///   They are made lazily (LazyPRM's idea), because growth must cost what RRT's does: when a
+///   solution is extracted, the nodes of the tree path to the goal node get their k nearest
+///   neighbours as candidate edges, the shortest path over tree and candidate edges is computed,
+///   and only its candidate edges are motion-checked; if one is invalid, the shortest path over
+///   validated edges (the tree's included) is returned. PlannerData exports the validated edges
+///   only.
 /// An explicit connection_radius overrides both rules: every new node gets all neighbours within
 /// it (exploration mode: validated at once; goal mode: as lazy candidates).
 ///
@@ -97,9 +97,10 @@ inline constexpr unsigned long kDsvpAttemptGuardFactor = 1000;
 /// Growth stops at the first of: max_new_nodes new nodes; DSVP's early stop, re-checked after
 /// every new node once min_new_nodes_with_gain new nodes exist (one ranking per new node, never
 /// one per attempt); saturation_attempts consecutive attempts without a new node; DSVP's guard
-/// of 1000 x (nodes + 1) attempts; the termination condition. After the condition fires the
-/// planner makes at most one ranker call (the final ranking, skipped when the last check scored
-/// the final graph) plus one Dijkstra over the graph: that is the overrun bound.
+/// of kDsvpAttemptGuardFactor x (nodes + 1) attempts; the termination condition. After the
+/// condition fires the planner makes at most one ranker call (the final ranking, skipped when
+/// the last check scored the final graph) plus one Dijkstra over the graph: that is the overrun
+/// bound.
 /// Failure records are merged per cell of the hull's down-sampling grid (the ranker's, see
 /// ViewpointRanker::hullDownsampling), keeping the point the down-sampling would keep, so the
 /// hull is that of all failures while the record count stays bounded by the window's cells.
