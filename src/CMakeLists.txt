@@ -47,7 +47,7 @@ gg_add_library(bench
 gg_add_library(config
   SOURCES config/yaml_reader.cpp config/world_loader.cpp config/planner_loader.cpp
           config/explore_loader.cpp config/campaign_loader.cpp
-          config/planner_bench_loader.cpp
+          config/planner_bench_loader.cpp config/explore_printer.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::world gg::sensor gg::gain gg::hull gg::explore gg::bench
   PRIVATE_DEPS yaml-cpp)

@@ -29,6 +29,10 @@ gg_add_test(test_gg_bench SOURCES bench/test_benchmark_log.cpp bench/test_planne
             bench/test_campaign_sweep.cpp bench/test_campaign_runner.cpp
             bench/test_coverage_logs.cpp
             DEPS gg::bench gg::campaign gg::config yaml-cpp)
+# The configuration loaders and the effective configuration they print (with the loaders' own
+# key recorder, hence src/config on the include path).
+gg_add_test(test_gg_config SOURCES config/test_explore_printer.cpp DEPS gg::config yaml-cpp)
+target_include_directories(test_gg_config PRIVATE "${PROJECT_SOURCE_DIR}/src/config")
 # The run files and their one definition (docs/metrics.schema.json, read with yaml-cpp).
 gg_add_test(test_gg_explore_output SOURCES explore/test_explore_output.cpp
             DEPS gg::explore yaml-cpp)
@@ -89,6 +93,12 @@ if(GG_BUILD_TOOLS)
                    $<TARGET_FILE:graphgain> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/cli/bench_planner)
   set_tests_properties(cli_bench_planner PROPERTIES LABELS cli TIMEOUT 600)
+  # metrics.json, the plotting fixture and plot_exploration against docs/metrics.schema.json.
+  add_test(NAME metrics_schema
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_metrics_schema.sh
+                   $<TARGET_FILE:graphgain> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/metrics_schema)
+  set_tests_properties(metrics_schema PROPERTIES LABELS cli TIMEOUT 300)
   # The plotting script on a synthetic but complete exploration folder (77: no matplotlib).
   add_test(NAME plot_exploration
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_exploration.sh

@@ -1,4 +1,5 @@
-# One local planning iteration as DSVP's indoor configuration, with Graph Gain.
+# One local planning iteration as DSVP's indoor configuration, with Graph Gain (DSVP's Unknown
+# Gain: `graphgain plan --gain unknown`, or `method: unknown` below).
 # planner: ExplorationRRG's parameters (the declareParam names; 0 = auto, see docs/planner.md).
 planner:
   window_half_x: 15.0

@@ -27,12 +27,10 @@ struct LocalStage::Impl {
   bool has_graph = false;
 };
 
-void validatePlannerParams(const std::map<std::string, std::string>& params) {
-  if (params.empty()) return;
-  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-  space->setBounds(-1.0, 1.0);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  ExplorationRRG probe(si);
+namespace {
+
+// Sets `params` on `probe`, naming the key and the problem of the first one it refuses.
+void setCheckedParams(ExplorationRRG& probe, const std::map<std::string, std::string>& params) {
   for (const auto& [key, value] : params) {
     if (!probe.params().hasParam(key)) {
       std::string known;
@@ -51,6 +49,34 @@ void validatePlannerParams(const std::map<std::string, std::string>& params) {
     }
     if (!ok) throw ConfigError("planner." + key + ": value '" + value + "' " + why);
   }
+}
+
+// A planner on a throw-away space: its parameters, not its planning, are what is asked of it.
+std::unique_ptr<ExplorationRRG> probePlanner() {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  space->setBounds(-1.0, 1.0);
+  return std::make_unique<ExplorationRRG>(std::make_shared<ob::SpaceInformation>(space));
+}
+
+}  // namespace
+
+std::map<std::string, std::string> effectivePlannerParams(
+    const std::map<std::string, std::string>& params) {
+  const std::unique_ptr<ExplorationRRG> probe = probePlanner();
+  // The local stage's planner explores (LocalStage sets the mode); a given `mode` is checked.
+  probe->setMode(ExplorationRRG::Mode::kExploration);
+  validatePlannerParams(params);
+  setCheckedParams(*probe, params);
+  std::map<std::string, std::string> out;
+  probe->params().getParams(out);
+  return out;
+}
+
+void validatePlannerParams(const std::map<std::string, std::string>& params) {
+  if (params.empty()) return;
+  const std::unique_ptr<ExplorationRRG> owner = probePlanner();
+  ExplorationRRG& probe = *owner;
+  setCheckedParams(probe, params);
   // The local stage always explores; a config asking for goal mode is a mistake, not a wish.
   const auto mode = params.find("mode");
   if (mode != params.end() && probe.getMode() != ExplorationRRG::Mode::kExploration) {

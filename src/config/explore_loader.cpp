@@ -140,7 +140,12 @@ ExploreFile loadExploreFile(const std::string& path, const Settings& settings) {
     section(top, "sensor", c.sensor, readSensor);
     section(top, "map", c.map, readMap);
     section(top, "loop", c.loop, readLoop);
+    // The planner sections start from the exploration defaults (explorationGain()), not from
+    // a planning file's library defaults.
     PlannerFile planner;
+    planner.planner_params = c.planner_params;
+    planner.gain = c.gain;
+    planner.hull = c.hull;
     readPlannerSections(top, path, planner);
     c.planner_params = planner.planner_params;
     c.gain = planner.gain;

@@ -7,6 +7,18 @@
 
 namespace gg::config {
 
+namespace {
+thread_local KeyRecorder* g_recorder = nullptr;
+}  // namespace
+
+KeyRecorder::KeyRecorder() : previous_(g_recorder) { g_recorder = this; }
+
+KeyRecorder::~KeyRecorder() { g_recorder = previous_; }
+
+void KeyRecorder::note(const std::string& key) {
+  if (g_recorder != nullptr) g_recorder->keys_.insert(key);
+}
+
 YAML::Node loadYamlFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open (missing or unreadable)");
@@ -78,6 +90,7 @@ bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_
 
 YAML::Node YamlMap::get(const std::string& key) {
   read_.insert(key);
+  KeyRecorder::note(path_.empty() ? key : path_ + "." + key);
   return node_[key];
 }
 
@@ -174,6 +187,7 @@ std::map<std::string, std::string> YamlMap::scalars() {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     read_.insert(key);
+    KeyRecorder::note(path_.empty() ? key : path_ + "." + key);
     if (!it->second.IsScalar()) fail(key, "expected a single value");
     out[key] = it->second.Scalar();
   }

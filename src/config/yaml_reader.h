@@ -66,6 +66,26 @@ class YamlMap {
   std::set<std::string> read_;
 };
 
+/// While one lives, every YamlMap on its thread records the dotted key of each value it asks
+/// for, present in the file or not: the keys a loader accepts. The test of `graphgain explore
+/// --print-config` uses it to prove that the printed configuration holds every key.
+class KeyRecorder {
+ public:
+  KeyRecorder();
+  ~KeyRecorder();
+  KeyRecorder(const KeyRecorder&) = delete;
+  KeyRecorder& operator=(const KeyRecorder&) = delete;
+
+  /// Every key asked for, sections included (e.g. "loop" and "loop.max_speed_mps").
+  const std::set<std::string>& keys() const { return keys_; }
+  /// Records `key`; called by YamlMap.
+  static void note(const std::string& key);
+
+ private:
+  std::set<std::string> keys_;
+  KeyRecorder* previous_;
+};
+
 /// Loads a YAML file. @throws InputError naming the file when it is missing or malformed.
 YAML::Node loadYamlFile(const std::string& path);
 

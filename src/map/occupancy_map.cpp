@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "change_tiles.h"
@@ -123,6 +124,36 @@ Vec3 chooseFrameOrigin(const Aabb& bounds, const MapConfig& config) {
   return origin;
 }
 
+namespace {
+
+// OctoMap's readers report on std::cerr: "Reading binary octree type OcTree" for every file, and
+// their reasons when a file is bad. The library prints nothing of its own, so std::cerr is
+// captured while a reader runs, and what it said of a failure goes into our error message.
+class CerrCapture {
+ public:
+  CerrCapture() : previous_(std::cerr.rdbuf(captured_.rdbuf())) {}
+  ~CerrCapture() { std::cerr.rdbuf(previous_); }
+  CerrCapture(const CerrCapture&) = delete;
+  CerrCapture& operator=(const CerrCapture&) = delete;
+
+  // The reader's messages other than its progress line, as " (OctoMap: ...)" or "".
+  std::string reasons() const {
+    std::istringstream lines(captured_.str());
+    std::string line, out;
+    while (std::getline(lines, line)) {
+      if (line.empty() || line.rfind("Reading ", 0) == 0) continue;
+      out += (out.empty() ? "" : "; ") + line;
+    }
+    return out.empty() ? "" : " (OctoMap: " + out + ")";
+  }
+
+ private:
+  std::ostringstream captured_;
+  std::streambuf* previous_;
+};
+
+}  // namespace
+
 OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config,
                                     const Vec3& frame_origin) {
   std::ifstream in(path, std::ios::binary);
@@ -131,14 +162,19 @@ OccupancyMap OccupancyMap::fromFile(const std::string& path, MapConfig config,
   // on a stream so that the file name can be put into our own message instead.
   std::unique_ptr<octomap::OcTree> tree;
   const bool is_bt = path.size() >= 3 && path.compare(path.size() - 3, 3, ".bt") == 0;
+  const CerrCapture octomap_messages;
   if (is_bt) {
     tree = std::make_unique<octomap::OcTree>(0.1);
     if (!tree->readBinary(in) || tree->size() == 0) {
-      throw InputError(path + ": not a valid binary octree (.bt): truncated or wrong format");
+      throw InputError(path + ": not a valid binary octree (.bt): truncated or wrong format" +
+                       octomap_messages.reasons());
     }
   } else {
     std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(in));
-    if (!any) throw InputError(path + ": not a valid octree file (.ot): truncated or wrong format");
+    if (!any) {
+      throw InputError(path + ": not a valid octree file (.ot): truncated or wrong format" +
+                       octomap_messages.reasons());
+    }
     auto* occ = dynamic_cast<octomap::OcTree*>(any.get());
     if (occ == nullptr) {
       throw InputError(path + ": holds a " + any->getTreeType() + ", expected an OcTree");

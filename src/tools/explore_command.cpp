@@ -15,6 +15,7 @@
 #include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
 #include "gg/config/explore_loader.h"
+#include "gg/config/explore_printer.h"
 #include "gg/explore/explore_output.h"
 #include "gg/explore/explorer.h"
 #include "gg/gain/gain_config.h"
@@ -111,7 +112,7 @@ Command addExploreCommand(CLI::App& app) {
     std::vector<std::string> settings;
     unsigned seed = 1;
     double max_sim_time = 0.0;
-    bool shadow = false, no_pictures = false;
+    bool shadow = false, no_pictures = false, print_config = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--config", o->config, "Exploration YAML (configs/explore/)")
@@ -136,6 +137,9 @@ Command addExploreCommand(CLI::App& app) {
                   "Cap of simulated time in s (overrides loop.max_sim_time_s)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-pictures", o->no_pictures, "Do not run scripts/plot_exploration");
+  cmd->add_flag("--print-config", o->print_config,
+                "Print the effective configuration (every key, defaults and overrides applied) "
+                "as YAML that --config reads back, and exit without exploring");
   return [cmd, o]() {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const SnapshotPlan snapshots = parseSnapshots(o->snapshots, "--snapshots");
@@ -148,6 +152,11 @@ Command addExploreCommand(CLI::App& app) {
     if (cmd->count("--seed") > 0) c.seed = o->seed;
     if (o->shadow) c.shadow_gain = true;
     if (cmd->count("--max-sim-time") > 0) c.loop.max_sim_time_s = o->max_sim_time;
+    if (o->print_config) {
+      c.validate();
+      std::fputs(config::exploreFileYaml(file).c_str(), stdout);
+      return kExitOk;
+    }
     const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);
     explore::Explorer explorer(truth, c);  // validates the start in the ground truth
 

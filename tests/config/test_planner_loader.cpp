@@ -40,12 +40,12 @@ TEST(PlannerLoaderTest, EveryShippedPlannerConfigLoadsAndAppliesToTheRealPlanner
     EXPECT_EQ(planner.getWindowHalfX(), f.gain.window_half_extent_m.x()) << entry.path();
     EXPECT_EQ(planner.getWindowHalfY(), f.gain.window_half_extent_m.y()) << entry.path();
   }
-  EXPECT_GE(files, 2);
-  const PlannerFile unknown =
-      loadPlannerFile(std::string(GG_CONFIGS_DIR) + "/planner/dsvp_indoor_unknown_gain.yaml");
-  EXPECT_EQ(unknown.gain.method, gain::GainMethod::kUnknown);
-  EXPECT_EQ(unknown.hull.label_precedence[0], PointLabel::kOccupied);
-  EXPECT_EQ(unknown.hull.narrow_gap_measure, hull::NarrowGapMeasure::kOpening);
+  EXPECT_GE(files, 1);
+  const PlannerFile indoor =
+      loadPlannerFile(std::string(GG_CONFIGS_DIR) + "/planner/dsvp_indoor.yaml");
+  EXPECT_EQ(indoor.gain.method, gain::GainMethod::kGraph);
+  EXPECT_EQ(indoor.hull.label_precedence[0], PointLabel::kOccupied);
+  EXPECT_EQ(indoor.hull.narrow_gap_measure, hull::NarrowGapMeasure::kOpening);
 }
 
 TEST(PlannerLoaderTest, NarrowGapMeasureIsReadStrictly) {

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -58,6 +59,31 @@ TEST(OccupancyMapTest, ScanCarvesFreeSpaceAndMarksHitsAfterTwoScans) {
   map.insertScan(hit, origin);
   EXPECT_EQ(map.cellState(Vec3(3.15, 0.15, 0.75)), CellState::kOccupied);
   EXPECT_EQ(map.cellState(Vec3(-3.0, 0.15, 0.75)), CellState::kUnknown);
+}
+
+TEST(OccupancyMapTest, ReadingAFilePrintsNothingAndABadOneSaysWhyInTheError) {
+  OccupancyMap map{MapConfig()};
+  const std::vector<Vec3> hit = {Vec3(3.15, 0.15, 0.75)};
+  map.insertScan(hit, Vec3(0.15, 0.15, 0.75));
+  const std::string dir = ::testing::TempDir();
+  const std::string good = dir + "/gg_read_quiet.bt";
+  ASSERT_TRUE(map.writeBinary(good));
+  ::testing::internal::CaptureStderr();
+  const OccupancyMap back = OccupancyMap::fromFile(good, MapConfig());
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");  // OctoMap's "Reading binary ..."
+  EXPECT_EQ(back.cellState(Vec3(1.5, 0.15, 0.75)), CellState::kFree);
+  const std::string bad = dir + "/gg_read_bad.bt";
+  std::ofstream(bad) << "# Octomap OcTree binary file\nid OcTree\n";
+  ::testing::internal::CaptureStderr();
+  try {
+    OccupancyMap::fromFile(bad, MapConfig());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(bad), std::string::npos) << what;
+    EXPECT_NE(what.find("OctoMap: "), std::string::npos) << what;
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(OccupancyMapTest, MissBeyondMaxRangeCarvesFreeSpaceOnly) {

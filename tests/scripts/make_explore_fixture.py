@@ -89,6 +89,32 @@ def convex_hull(points):
     return half(pts) + half(reversed(pts))
 
 
+SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs",
+                      "metrics.schema.json")
+
+
+def complete_metrics(given):
+    """metrics.json as docs/metrics.schema.json defines it: the given figures, and every other
+    key of the schema with a neutral value of its type, in the schema's order."""
+    schema = json.load(open(SCHEMA, encoding="utf-8"))
+
+    def fill(node, value):
+        if "$ref" in node:
+            node = schema["$defs"][node["$ref"].split("/")[-1]]
+        types = node["type"] if isinstance(node["type"], list) else [node["type"]]
+        if "object" in types:
+            value = value or {}
+            return {k: fill(p, value.get(k)) for k, p in node["properties"].items()}
+        if value is not None or "null" in types:
+            return value
+        if "enum" in node:
+            return node["enum"][0]
+        neutral = {"string": "", "boolean": False, "integer": 0, "number": 0.0, "array": []}
+        return "0" * 16 if "pattern" in node else neutral[types[0]]
+
+    return fill(schema, given)
+
+
 def main():
     if len(sys.argv) != 2:
         print("usage: make_explore_fixture.py OUT_DIR", file=sys.stderr)
@@ -188,12 +214,15 @@ def main():
         json.dump({"iteration": 17, "t_s": iters[17][1], "robot": [robot[0], robot[1], 0.75, 0.6],
                    "method": "graph", "best_node": best, "window": list(window)}, f)
 
+    metrics = complete_metrics({
+        "method": "graph", "world": "fixture_room", "seed": 42, "completed": True,
+        "termination_reason": "no_candidates", "sim_time_s": sim_time,
+        "observed_coverage": cov[-1][1], "floor_coverage": cov[-1][2], "graph_reach": 0.93,
+        "distance_m": cov[-1][4], "collisions": 0, "time_to_95_s": round(t95, 2),
+        "time_to_99_s": None, "max_speed_mps": 2.0, "replan_period_s": 2.0,
+        "wall": {"sim_speed": 12.5}})
     with open(os.path.join(out, "metrics.json"), "w") as f:
-        json.dump({"method": "graph", "world": "fixture_room", "seed": 42, "completed": True,
-                   "termination_reason": "coverage_reached", "sim_time_s": sim_time,
-                   "observed_coverage": cov[-1][1], "floor_coverage": cov[-1][2], "graph_reach": 0.93,
-                   "distance_m": cov[-1][4], "collisions": 0, "time_to_95_s": round(t95, 2),
-                   "time_to_99_s": None, "wall": {"sim_speed": 12.5}}, f, indent=2)
+        json.dump(metrics, f, indent=2)
     return 0
 
 

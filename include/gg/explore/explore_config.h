@@ -110,6 +110,14 @@ inline map::MapConfig explorationMap() {
   return m;
 }
 
+/// GainConfig's defaults with DSVP's node-density bonus off (RankingConfig::density_coeff = 0;
+/// docs/decisions/0001-density-term-off.md). The library default stays DSVP's 0.1.
+inline gain::GainConfig explorationGain() {
+  gain::GainConfig g;
+  g.ranking.density_coeff = 0.0;
+  return g;
+}
+
 /// Everything an exploration run needs besides the world: one configs/explore/*.yaml.
 struct ExploreConfig {
   /// The robot; unobserved floor is assumed level, as DSVP's terrain map does
@@ -120,7 +128,8 @@ struct ExploreConfig {
   map::MapConfig map = explorationMap();
   /// ExplorationRRG's parameters (declareParam names); the window follows the gain's.
   std::map<std::string, std::string> planner_params;
-  gain::GainConfig gain;
+  /// The gain without the node-density bonus (docs/decisions/0001-density-term-off.md).
+  gain::GainConfig gain = explorationGain();
   hull::HullConfig hull;
   LoopConfig loop;
   /// Evaluate the other gain on the same trees at every iteration (timed, not deciding).

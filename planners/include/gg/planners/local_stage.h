@@ -40,6 +40,13 @@ struct LocalStageConfig {
 /// @throws gg::ConfigError naming `planner.<key>` and the problem.
 void validatePlannerParams(const std::map<std::string, std::string>& params);
 
+/// Every declared parameter of an ExplorationRRG (declareParam names) with its value after
+/// `params` (checked as validatePlannerParams() does) have been set: the planner section of an
+/// effective configuration, as `graphgain explore --print-config` prints it.
+/// @throws gg::ConfigError as validatePlannerParams().
+std::map<std::string, std::string> effectivePlannerParams(
+    const std::map<std::string, std::string>& params);
+
 /// The outcome of one local planning iteration.
 struct LocalPlan {
   enum class Status {
