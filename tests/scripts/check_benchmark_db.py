@@ -4,6 +4,9 @@
   check_benchmark_db.py schema DB RUNS [STATUS...]   Planner Arena's tables and columns, RUNS
                                                        rows, and (optionally) these status values
                                                        in run order.
+  check_benchmark_db.py runs DB RUNS [STATUS...]     The same with only the run columns every run
+                                                       has (a run killed before its metrics.json has
+                                                       none of the others).
   check_benchmark_db.py same DB_A DB_B               The same runs (experiment, planner, every
                                                        column but the wall-clock ones) and the
                                                        same progress samples.
@@ -23,9 +26,10 @@
                                                      <method>_s<seed>; ROOT defaults to DB's
                                                      folder), progress in range and ending at the
                                                      run's final state.
-  check_benchmark_db.py report DB SUMMARY_MD         scripts/report's Graph/Unknown ratios and runs
-                                                     by status, recomputed from DB in SQL, match
-                                                     SUMMARY_MD to its printed precision.
+  check_benchmark_db.py report DB SUMMARY_MD         scripts/report's means +- std, Graph/Unknown
+                                                     ratios and runs by status, recomputed from DB
+                                                     in SQL, match SUMMARY_MD to its printed
+                                                     precision.
 """
 import json
 import math
@@ -81,9 +85,13 @@ def tables(db, path, expected):
     assert all(v.startswith("OMPL graphgain-") for v in versions), versions
 
 
-def schema(path, runs, statuses):
+# The run columns of a run without metrics.json: the runner's record and the campaign's seed.
+RECORD_RUNS = ["id", "experimentid", "plannerid", "status", "time", "memory", "solved", "seed"]
+
+
+def schema(path, runs, statuses, expected=EXPECTED):
     db = sqlite3.connect(path)
-    tables(db, path, EXPECTED)
+    tables(db, path, expected)
     n = db.execute("SELECT COUNT(*) FROM runs").fetchone()[0]
     assert n == runs, "%s: %d runs, expected %d" % (path, n, runs)
     if statuses:
@@ -220,7 +228,13 @@ def values(path, roots):
     db.row_factory = sqlite3.Row
     q = ("SELECT e.name AS experiment, p.name AS planner, r.* FROM runs r JOIN experiments e ON "
          "r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id ORDER BY r.id")
-    runs = db.execute(q).fetchall()
+    # A column no run's log carried is absent (NULL): a campaign whose every run was killed
+    # before its metrics.json has none of metrics.json's columns.
+    runs = [dict(r) for r in db.execute(q).fetchall()]
+    for r in runs:
+        for c in ("sim_time", "time_to_95", "time_to_99", "observed_coverage", "floor_coverage",
+                  "graph_reach", "termination_reason", "completed"):
+            r.setdefault(c, None)
     assert runs, "%s: no runs" % path
     copied = copied_columns()
     for r in runs:
@@ -257,7 +271,7 @@ def values(path, roots):
             assert r["status"] in (TIMEOUT, CRASH), "%s: status %r without metrics.json" % (
                 name, r["status"])
             for c in copied:
-                assert r[c] is None, "%s: %s %r without metrics.json" % (name, c, r[c])
+                assert r.get(c) is None, "%s: %s %r without metrics.json" % (name, c, r.get(c))
             continue
         m = json.load(open(mp))
         if r["status"] in (EXACT, APPROXIMATE):
@@ -271,7 +285,8 @@ def values(path, roots):
             v = metric(m, keys, field)
             want = as_logged(v)
             key = ".".join(keys + ([field] if field else []))
-            assert r[c] == want, "%s: %s %r, metrics.json %s %r" % (name, c, r[c], key, v)
+            assert r.get(c) == want, "%s: %s %r, metrics.json %s %r" % (name, c, r.get(c), key,
+                                                                         v)
         prog = db.execute("SELECT time, observed_coverage FROM progress WHERE runid = ? "
                           "ORDER BY time", (r["id"],)).fetchall()
         assert prog, "%s: no progress" % name
@@ -344,6 +359,26 @@ def printed_matches(cell, want, what):
         "%s: report prints %s, the database gives %.6f" % (what, cell, value))
 
 
+# The report's first table: run column, scale, decimals, per column after world, method, runs.
+SUMMARY_COLUMNS = [("observed_coverage", 100, 2), ("graph_reach", 100, 2), ("sim_time", 1, 1),
+                   ("time_to_99", 1, 1), ("distance", 1, 1), ("collisions", 1, 1),
+                   ("gain_time", 1, 2)]
+
+
+def mean_std_sql(db, column, world, planner):
+    """(mean, sample std) of a run column over one world's runs of one planner, in SQL (two
+    passes); None without values; the std of a single value is 0."""
+    where = ("FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON "
+             "r.plannerid = p.id WHERE e.name = ? AND p.name = ? AND r.%s IS NOT NULL" % column)
+    n, mean = db.execute("SELECT COUNT(r.%s), AVG(r.%s) %s" % (column, column, where),
+                         (world, planner)).fetchone()
+    if not n:
+        return None
+    ss = db.execute("SELECT SUM((r.%s - ?) * (r.%s - ?)) %s" % (column, column, where),
+                    (mean, mean, world, planner)).fetchone()[0]
+    return mean, (math.sqrt(ss / (n - 1)) if n > 1 else 0.0)
+
+
 def report(path, summary_path):
     db = sqlite3.connect(path)
     text = open(summary_path).read()
@@ -355,6 +390,32 @@ def report(path, summary_path):
         cells = rows[w]
         for i, k in enumerate(("same_trees", "observed_coverage", "sim_time", "distance")):
             printed_matches(cells[1 + i], v[k], "%s: %s %s ratio" % (summary_path, w, k))
+    # Mean +- std over seeds per world and method: a row for each the database holds.
+    pairs = sorted(db.execute("SELECT DISTINCT e.name, p.name FROM runs r JOIN experiments e ON "
+                              "r.experimentid = e.id JOIN plannerConfigs p ON "
+                              "r.plannerid = p.id").fetchall())
+    main = table(text, "# Benchmark summary")
+    printed = sorted((c[0], "geometric_" + c[1]) for c in main)
+    assert printed == pairs, "%s: rows for %s, database %s" % (summary_path, printed, pairs)
+    for cells in main:
+        w, m = cells[0], cells[1]
+        planner = "geometric_" + m
+        n = db.execute("SELECT COUNT(*) FROM runs r JOIN experiments e ON r.experimentid = e.id "
+                       "JOIN plannerConfigs p ON r.plannerid = p.id WHERE e.name = ? AND "
+                       "p.name = ?", (w, planner)).fetchone()[0]
+        assert cells[2] == str(n), "%s: %s %s: %s runs, database %d" % (summary_path, w, m,
+                                                                       cells[2], n)
+        for i, (c, scale, digits) in enumerate(SUMMARY_COLUMNS):
+            what = "%s: %s %s %s mean" % (summary_path, w, m, c)
+            ms = mean_std_sql(db, c, w, planner)
+            if ms is None:
+                assert cells[3 + i] == "–", "%s: report prints %r, the database gives none" % (
+                    what, cells[3 + i])
+                continue
+            parts = cells[3 + i].split(" ± ")
+            assert len(parts) == 2, "%s: report prints %r" % (what, cells[3 + i])
+            printed_matches(parts[0], (ms[0] * scale, digits), what)
+            printed_matches(parts[1], (ms[1] * scale, digits), what.replace(" mean", " std"))
     # Runs by status: the count of each status per world and method.
     status_cols = [6, 5, 4, 7, 1]
     for cells in table(text, "## Runs by status"):
@@ -366,13 +427,16 @@ def report(path, summary_path):
                            (w, "geometric_" + m, s)).fetchone()[0]
             assert cells[2 + i] == str(n), "%s: %s %s: %s runs of status %d, database %d" % (
                 summary_path, w, m, cells[2 + i], s, n)
-    print("%s: the report's ratios and status counts match %s" % (summary_path, path))
+    print("%s: the report's means, ratios and status counts match %s" % (summary_path, path))
 
 
 if __name__ == "__main__":
     try:
         if sys.argv[1] == "schema":
             schema(sys.argv[2], int(sys.argv[3]), [int(s) for s in sys.argv[4:]])
+        elif sys.argv[1] == "runs":
+            schema(sys.argv[2], int(sys.argv[3]), [int(s) for s in sys.argv[4:]],
+                   dict(EXPECTED, runs=RECORD_RUNS, progress=["runid", "time"]))
         elif sys.argv[1] == "same":
             same(sys.argv[2], sys.argv[3])
         elif sys.argv[1] == "runtime":

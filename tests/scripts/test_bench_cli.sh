@@ -50,12 +50,13 @@ grep -q "not recorded yet" "$out/half.log" || fail "missing-run message: $(cat "
 
 # 4. A run beyond its wall-clock limit is a row with status Timeout (4), not a missing row. The
 #    run explores indoor_corridors (about 60 s of wall time here to explore out) with a 1 s
-#    limit: no machine finishes it in time, and a slow one is only killed sooner.
+#    limit: no machine finishes it in time. A slow or busy one may kill it while it still loads
+#    the world, before it can write partial results: then its row has the record's columns only.
 printf 'name: timeout\nworlds: [%s]\nmethods: [graph]\nseeds: [1]\ntimeout_s: 1.0\n' \
   "$src/configs/explore/indoor_corridors.yaml" >"$out/campaign_timeout.yaml"
 "$gg" bench explore --campaign "$out/campaign_timeout.yaml" --out "$out/timeout" >"$out/timeout.log" 2>&1 \
   || fail "timeout campaign exited $?: $(cat "$out/timeout.log")"
-$check schema "$out/timeout/coverage.db" 1 4 || fail "timeout row"
+$check runs "$out/timeout/coverage.db" 1 4 || fail "timeout row"
 $check values "$out/timeout/coverage.db" || fail "timeout values"
 
 # 5. A crash (the second run killed by SIGSEGV while it explores) is a row with status Crash
@@ -120,19 +121,21 @@ if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
 fi
 
 # 8. The checks catch what they check: a copy of a database with one value broken is rejected,
-#    for that reason. Each line: name, SQL on the copy, a part of the expected message.
+#    for that reason. Each line: the check, a name, SQL on the copy, a part of the expected
+#    message.
 mkdir -p "$out/mutants"
 graph="(SELECT id FROM plannerConfigs WHERE name = 'geometric_GraphGain')"
-reject() {  # CHECK NAME SQL MESSAGE [ROOT]: `check CHECK` on the smoke database changed by SQL
-  local kind="$1" name="$2" sql="$3" msg="$4" root="${5:-$out/all}"
-  local db="$out/mutants/$name.db"
-  cp "$out/all/coverage.db" "$db"
+reject() {  # CHECK NAME SQL MESSAGE [ROOT]: `check CHECK` on a copy of $from's database changed by
+            # SQL (from: the smoke campaign unless set) must fail with MESSAGE
+  local kind="$1" name="$2" sql="$3" msg="$4" from="${from:-$out/all}"
+  local root="${5:-$from}" db="$out/mutants/$name.db"
+  cp "$from/coverage.db" "$db"
   /usr/bin/python3 -c 'import sqlite3, sys; d = sqlite3.connect(sys.argv[1]); d.executescript(sys.argv[2]); d.commit()' \
     "$db" "$sql" || fail "mutant $name: the SQL failed"
   if [ "$kind" = values ]; then
     $check values "$db" "$root" >"$out/mutants/$name.log" 2>&1 && fail "values accepted mutant $name ($sql)"
   else
-    $check report "$db" "$out/all/report/summary.md" >"$out/mutants/$name.log" 2>&1 \
+    $check report "$db" "$from/report/summary.md" >"$out/mutants/$name.log" 2>&1 \
       && fail "report accepted mutant $name ($sql)"
   fi
   grep -q -- "$msg" "$out/mutants/$name.log" || fail "mutant $name rejected, but not for '$msg': $(cat "$out/mutants/$name.log")"
@@ -163,4 +166,10 @@ reject report ratio_coverage "UPDATE runs SET observed_coverage = 0.5 WHERE plan
 reject report ratio_time "UPDATE runs SET sim_time = sim_time + 1 WHERE plannerid = $graph" "sim_time ratio"
 reject report ratio_same_trees "UPDATE runs SET shadow_gain_time = 3 * shadow_gain_time" "same_trees ratio"
 reject report status_count "UPDATE runs SET status = 5 WHERE id = 1" "runs of status 6, database 0"
+reject report reach_mean "UPDATE runs SET graph_reach = graph_reach - 0.2 WHERE id = 1" "graph_reach mean"
+# A second copy of a run (without gain times, so that every mean and ratio stays the same).
+reject report run_count "CREATE TEMP TABLE t AS SELECT * FROM runs WHERE id = 1; UPDATE t SET id = (SELECT MAX(id) + 1 FROM runs), gain_time = NULL, shadow_gain_time = NULL; INSERT INTO runs SELECT * FROM t" "GraphGain: 1 runs, database 2"
+# On the 2-seed campaign: the longer Graph Gain run 1 m longer, the other 1 m shorter, keep the
+# mean distance and widen its std by 1.4 m.
+from="$out/ratios" reject report distance_std "UPDATE runs SET distance = distance + (CASE WHEN id = (SELECT id FROM runs WHERE plannerid = $graph ORDER BY distance DESC, id LIMIT 1) THEN 1 ELSE -1 END) WHERE plannerid = $graph" "GraphGain distance std"
 echo "bench CLI: ok"
