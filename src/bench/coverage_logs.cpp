@@ -80,11 +80,13 @@ YAML::Node atPath(const YAML::Node& node, const std::string& path) {
   return dot == std::string::npos ? child : atPath(child, path.substr(dot + 1));
 }
 
+// Every metric column is written, empty (SQL NULL) for a run that left no metrics.json (a crash,
+// or a timeout that killed it before it could write one), so that the database's columns do not
+// depend on how its runs ended.
 void addMetrics(const std::string& dir, LogRun& run) {
   const fs::path p = fs::path(dir) / "metrics.json";
-  if (!fs::exists(p)) return;
   try {
-    const YAML::Node m = YAML::LoadFile(p.string());
+    const YAML::Node m = fs::exists(p) ? YAML::LoadFile(p.string()) : YAML::Node();
     for (const MetricColumn& c : metricColumns()) {
       const YAML::Node n = atPath(m, c.path);
       const std::string column = c.column;
@@ -99,19 +101,22 @@ void addProgress(const std::string& dir, double period, LogRun& run) {
   std::ifstream in(fs::path(dir) / "coverage.csv");
   if (!in) return;
   std::string line;
-  std::getline(in, line);  // header: t_s,observed,floor,explored_volume_m3,distance_m
+  // Header: t_s,observed,floor,explored_volume_m3,distance_m[,graph_reach]; a run written before
+  // graph reach was sampled has no sixth column, and its graph reach is SQL NULL.
+  std::getline(in, line);
   double next = 0.0;
   std::map<std::string, std::string> last;
   bool last_taken = true;
   while (std::getline(in, line)) {
     std::istringstream row(line);
-    std::string t, observed, floor, volume, distance;
+    std::string t, observed, floor, volume, distance, reach;
     if (!std::getline(row, t, ',') || !std::getline(row, observed, ',') ||
         !std::getline(row, floor, ',') || !std::getline(row, volume, ',') ||
         !std::getline(row, distance, ',')) {
       throw InputError((fs::path(dir) / "coverage.csv").string() + ": malformed row '" + line +
                        "'");
     }
+    std::getline(row, reach, ',');
     char* end = nullptr;
     const double t_s = std::strtod(t.c_str(), &end);
     if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(t_s)) {
@@ -121,7 +126,8 @@ void addProgress(const std::string& dir, double period, LogRun& run) {
     last = {{"time REAL", t},
             {"observed_coverage REAL", observed},
             {"explored_volume REAL", volume},
-            {"distance REAL", distance}};
+            {"distance REAL", distance},
+            {"graph_reach REAL", reach}};
     last_taken = t_s + 1e-9 >= next;
     if (!last_taken) continue;
     next = t_s + period;
@@ -160,6 +166,8 @@ const std::vector<MetricColumn>& metricColumns() {
       {"observed_coverage", "observed_coverage REAL"},
       {"floor_coverage", "floor_coverage REAL"},
       {"graph_reach", "graph_reach REAL"},
+      {"graph_reach_time_to_95_s", "reach_time_to_95 REAL"},
+      {"graph_reach_time_to_99_s", "reach_time_to_99 REAL"},
       {"explored_volume_m3", "explored_volume REAL"},
       {"collisions", "collisions INTEGER"},
       {"iterations", "iterations INTEGER"},

@@ -102,6 +102,8 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   o << "  \"observed_coverage\": " << num(r.coverage.observedFraction()) << ",\n";
   o << "  \"floor_coverage\": " << num(r.coverage.floorFraction()) << ",\n";
   o << "  \"graph_reach\": " << num(r.graph_reach) << ",\n";
+  o << "  \"graph_reach_time_to_95_s\": " << optionalNum(r.reach_time_to_95_s) << ",\n";
+  o << "  \"graph_reach_time_to_99_s\": " << optionalNum(r.reach_time_to_99_s) << ",\n";
   o << "  \"reachable_area_m2\": " << num(r.coverage.reachable_m2) << ",\n";
   o << "  \"observed_area_m2\": " << num(r.coverage.observed_m2) << ",\n";
   o << "  \"explored_volume_m3\": " << num(r.coverage.explored_volume_m3) << ",\n";
@@ -146,10 +148,11 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
 
 std::string coverageCsv(const explore::ExploreResult& r) {
   std::ostringstream o;
-  o << "t_s,observed,floor,explored_volume_m3,distance_m\n";
+  o << "t_s,observed,floor,explored_volume_m3,distance_m,graph_reach\n";
   for (const explore::CoverageSample& s : r.coverage_samples) {
     o << fixed(s.t_s, 2) << ',' << fixed(s.observed, 6) << ',' << fixed(s.floor, 6) << ','
-      << fixed(s.explored_volume_m3, 3) << ',' << fixed(s.distance_m, 3) << '\n';
+      << fixed(s.explored_volume_m3, 3) << ',' << fixed(s.distance_m, 3) << ','
+      << fixed(s.graph_reach, 6) << '\n';
   }
   return o.str();
 }

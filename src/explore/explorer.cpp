@@ -90,6 +90,8 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   lidar = std::make_unique<sensor::SimulatedLidar>(truth.grid(),
                                                    sensor::lidarConfigFor(truth, config.sensor));
   coverage = std::make_unique<CoverageMeter>(truth, floor, config.robot, *map);
+  reach = std::make_unique<GraphReachMeter>(truth, floor, config.robot.sensor_height,
+                                            config.robot.max_step + map->resolution());
   driver = std::make_unique<RobotDriver>(truth, config.robot, config.loop);
   planners::LocalStageConfig local_config;
   local_config.planner_params = config.planner_params;
@@ -230,6 +232,8 @@ void Explorer::Impl::sampleCoverage() {
   s.floor = c.floorFraction();
   s.explored_volume_m3 = c.explored_volume_m3;
   s.distance_m = result.distance_m;
+  reach->update(graph.nodes());
+  s.graph_reach = reach->fraction();
   result.coverage_samples.push_back(s);
   result.coverage = c;
   if (s.observed > best_observed + config.loop.stall_min_gain) {
@@ -238,6 +242,8 @@ void Explorer::Impl::sampleCoverage() {
   }
   if (!result.time_to_95_s && s.observed >= 0.95) result.time_to_95_s = t;
   if (!result.time_to_99_s && s.observed >= 0.99) result.time_to_99_s = t;
+  if (!result.reach_time_to_95_s && s.graph_reach >= 0.95) result.reach_time_to_95_s = t;
+  if (!result.reach_time_to_99_s && s.graph_reach >= 0.99) result.reach_time_to_99_s = t;
 }
 
 void Explorer::Impl::record(Stage stage) {

@@ -9,6 +9,7 @@
 
 #include "gg/explore/explorer.h"
 #include "gg/explore/frontiers.h"
+#include "gg/explore/graph_reach_meter.h"
 #include "gg/explore/relocation_attempts.h"
 #include "gg/map/state_classifier.h"
 #include "gg/planners/local_stage.h"
@@ -71,6 +72,7 @@ struct Explorer::Impl {
   std::unique_ptr<sensor::SimulatedLidar> lidar;
   sensor::Scan scan;
   std::unique_ptr<CoverageMeter> coverage;
+  std::unique_ptr<GraphReachMeter> reach;  // graph reach of `graph`, kept up to date
   std::unique_ptr<RobotDriver> driver;
   std::unique_ptr<planners::LocalStage> local;
   Aabb local_bounds;  // the local stage's state space

@@ -101,6 +101,17 @@ TEST_F(CoverageLogsTest, ARunsFiguresBecomeItsColumnsAndItsSamplesFollowThePerio
   EXPECT_EQ(run.progress[3].at("distance REAL"), "12.000");
 }
 
+TEST_F(CoverageLogsTest, ARunWithoutMetricsHasEveryMetricColumnEmpty) {
+  writeRun("graph");
+  std::filesystem::remove(dir_ / "runs" / "railing_room" / "graph_s1" / "metrics.json");
+  const CoverageLogs logs = buildCoverageLogs(campaign_, {dir_.string()});
+  const LogRun& run = logs.experiments.at(0).planners.at(0).runs.at(0);
+  for (const MetricColumn& c : metricColumns()) {
+    ASSERT_EQ(run.values.count(c.column), 1u) << c.column;
+    EXPECT_EQ(run.values.at(c.column), "") << c.column;
+  }
+}
+
 TEST_F(CoverageLogsTest, TheDatabaseIsBuiltOrNothingIsLeft) {
   if (!fs::exists("/usr/bin/ompl_benchmark_statistics")) {
     GTEST_SKIP() << "ompl-demos is not installed (scripts/setup installs it)";

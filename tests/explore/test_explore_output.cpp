@@ -48,7 +48,7 @@ ExploreResult sampleResult() {
   it.wall.gain_ms = 2.0;
   r.iterations.push_back(it);
   r.coverage_samples.push_back({0.0, 0.1, 0.05, 3.0, 0.0});
-  r.coverage_samples.push_back({1.0, 0.2, 0.1, 6.0, 1.5});
+  r.coverage_samples.push_back({1.0, 0.2, 0.1, 6.0, 1.5, 0.25});
   return r;
 }
 
@@ -92,8 +92,8 @@ TEST(ExploreOutput, CoverageCsvHasAHeaderAndARowPerSample) {
   std::vector<std::string> lines;
   while (std::getline(csv, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(lines[0], "t_s,observed,floor,explored_volume_m3,distance_m");
-  EXPECT_EQ(lines[2], "1.00,0.200000,0.100000,6.000,1.500");
+  EXPECT_EQ(lines[0], "t_s,observed,floor,explored_volume_m3,distance_m,graph_reach");
+  EXPECT_EQ(lines[2], "1.00,0.200000,0.100000,6.000,1.500,0.250000");
 }
 
 class AtomicFileTest : public ::testing::Test {

@@ -30,8 +30,8 @@ const std::vector<MetricColumn>& metricColumns();
 /// `runs/` tree; the first root holding a run's record wins, so shard outputs merge). Run
 /// properties are the run's status, wall time and memory, and the figures of its metrics.json
 /// (absent for a run that left none, e.g. a crash: SQL NULL); progress properties are observed
-/// coverage, explored volume and distance over simulated time (the `time` column), every
-/// campaign.progress_period_s. Wall-clock figures are the `time`, `memory`, `sim_speed` and
+/// coverage, explored volume, distance and graph reach over simulated time (the `time` column),
+/// every campaign.progress_period_s. Wall-clock figures are the `time`, `memory`, `sim_speed` and
 /// `*_time` (ms per iteration) columns; everything else is deterministic.
 /// @throws InputError for a corrupt record or metrics file.
 CoverageLogs buildCoverageLogs(const Campaign& campaign, const std::vector<std::string>& roots);

@@ -61,6 +61,8 @@ struct CoverageSample {
   double floor = 0.0;     ///< Floor-surface coverage fraction.
   double explored_volume_m3 = 0.0;
   double distance_m = 0.0;
+  /// Graph reach (Explorer::graphReach()) of the global graph at this time.
+  double graph_reach = 0.0;
 };
 
 /// One control step of the robot.
@@ -118,6 +120,8 @@ struct ExploreResult {
   Coverage coverage;         ///< At the end.
   double graph_reach = 0.0;  ///< See Explorer::graphReach().
   std::optional<double> time_to_95_s, time_to_99_s;
+  /// First coverage samples at which graph reach reached 95 % and 99 %.
+  std::optional<double> reach_time_to_95_s, reach_time_to_99_s;
   int local_iterations = 0, global_relocations = 0;
   int planner_time_limits = 0;  ///< Iterations whose solve() hit the wall-clock safety limit.
   /// Times the watchdog (LoopConfig::progress_timeout_s) sent the robot to the global stage.
