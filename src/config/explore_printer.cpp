@@ -142,6 +142,8 @@ Section gainSection(const gain::GainConfig& g) {
       .real("cell_size_m", g.cell_size_m)
       .text("crossing_rule", toString(g.crossing_rule))
       .text("edge_passability", toString(g.edge_passability))
+      .real("known_cell_weight", g.known_cell_weight)
+      .flag("beyond_window_passable", g.beyond_window_passable)
       .real("min_effective_gain", g.min_effective_gain)
       .real("vertical_fov_deg", g.vertical_fov_deg)
       .flag("reproduce_dsvp_fov_bug", g.reproduce_dsvp_fov_bug)

@@ -28,6 +28,7 @@ ExplorationRanker::ExplorationRanker(const map::OccupancyMap& map, const GainCon
                                      const hull::HullConfig& hull_config)
     : ExplorationRanker(makeGainEvaluator(map, config), config, hull_config) {
   frame_origin_ = map.frameOrigin();
+  map_ = &map;
 }
 
 ExplorationRanker::ExplorationRanker(std::unique_ptr<GainEvaluator> evaluator,
@@ -162,6 +163,28 @@ const ExplorationTree& ExplorationRanker::inMapFrame(const ExplorationTree& tree
   return local_tree_;
 }
 
+void ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) {
+  // One lookup per map column of the window, at the robot's sensor height (map frame keys:
+  // index + 2^15, OctoMap's tree_max_val at depth 16).
+  constexpr std::int64_t kKeyOffset = 32768;
+  const double res = map_->resolution();
+  known_.resolution = res;
+  known_.i0 = static_cast<std::int64_t>(std::floor(window.min.x() / res));
+  known_.j0 = static_cast<std::int64_t>(std::floor(window.min.y() / res));
+  known_.width = static_cast<std::int64_t>(std::floor(window.max.x() / res)) - known_.i0 + 1;
+  known_.height = static_cast<std::int64_t>(std::floor(window.max.y() / res)) - known_.j0 + 1;
+  known_.known.assign(static_cast<std::size_t>(known_.width * known_.height), 0);
+  const auto key = [](std::int64_t i) { return static_cast<octomap::key_type>(i + kKeyOffset); };
+  const octomap::key_type kz = key(static_cast<std::int64_t>(std::floor(robot.z() / res)));
+  std::size_t idx = 0;
+  for (std::int64_t j = 0; j < known_.height; ++j) {
+    for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
+      const octomap::OcTreeKey k(key(known_.i0 + i), key(known_.j0 + j), kz);
+      known_.known[idx] = map_->cellState(k) != CellState::kUnknown ? 1 : 0;
+    }
+  }
+}
+
 RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
   const Clock::time_point t_start = Clock::now();
   const ExplorationTree& tree = inMapFrame(world_tree);
@@ -183,6 +206,17 @@ RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
     out.hull_vertices = hull_.size();
     context.hull = &hull_;
     out.timings.hull_ms = msSince(t0);
+    if (config_.known_cell_weight < 1.0) {
+      if (map_ == nullptr || !context.window) {
+        throw std::invalid_argument(
+            "ExplorationRanker: known_cell_weight below 1 needs the map and the window");
+      }
+      // Timed as gain: the raster is the Graph Gain's one read of the map per iteration.
+      const Clock::time_point t_known = Clock::now();
+      readKnownColumns(robot, *context.window);
+      context.known = &known_;
+      out.timings.gain_ms += msSince(t_known);
+    }
   } else {
     hull_ = hull::LabeledPolygon();
   }
@@ -193,7 +227,7 @@ RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
   for (std::size_t i = 0; i < n; ++i) {
     out.volumetric_gain[i] = evaluator_->evaluate(tree.nodes[i].position).volume_m3;
   }
-  out.timings.gain_ms = msSince(t_gain);
+  out.timings.gain_ms += msSince(t_gain);
 
   const Clock::time_point t_score = Clock::now();
   const RankingConfig& rc = config_.ranking;

@@ -107,6 +107,10 @@ void GainConfig::validate() const {
   c.require(edge_passability == EdgePassability::kBoth ||
                 edge_passability == EdgePassability::kAtLeastOne,
             "edge_passability must be both or at_least_one");
+  c.inRange("known_cell_weight", known_cell_weight, 0.0, 1.0);
+  c.require(known_cell_weight == 1.0 || clip_to_window || !std::isfinite(known_cell_weight),
+            "known_cell_weight below 1 needs clip_to_window: the known cells are read over the "
+            "sliding window");
   c.inRange("min_effective_gain", min_effective_gain, 0.0, 1e9);
   c.inRange("vertical_fov_deg", vertical_fov_deg, 0.0, 179.0);
   c.positive("window_half_extent_m.x", window_half_extent_m.x());
@@ -120,6 +124,8 @@ bool GainConfig::operator==(const GainConfig& o) const {
   return method == o.method && range_m == o.range_m && slab_below_m == o.slab_below_m &&
          slab_above_m == o.slab_above_m && cell_size_m == o.cell_size_m &&
          crossing_rule == o.crossing_rule && edge_passability == o.edge_passability &&
+         known_cell_weight == o.known_cell_weight &&
+         beyond_window_passable == o.beyond_window_passable &&
          min_effective_gain == o.min_effective_gain && vertical_fov_deg == o.vertical_fov_deg &&
          reproduce_dsvp_fov_bug == o.reproduce_dsvp_fov_bug && clip_to_window == o.clip_to_window &&
          window_half_extent_m == o.window_half_extent_m && ranking == o.ranking;

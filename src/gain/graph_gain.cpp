@@ -56,6 +56,9 @@ struct GraphGain::Impl {
 
   detail::LatticePolygon polygon;
   detail::InsideRaster raster;
+  // known_cell_weight < 1: the raster with the cells the map knows masked out, and its mask.
+  detail::InsideRaster unknown_raster;
+  std::vector<std::uint8_t> known_mask;
   bool prepared = false;
   std::optional<Aabb> window;
   std::int64_t wx0 = -kNoLimit, wx1 = kNoLimit, wy0 = -kNoLimit, wy1 = kNoLimit;
@@ -88,7 +91,9 @@ struct GraphGain::Impl {
   Outcome firstInOrder(const LatticePoint& c, const std::uint32_t* b, const std::uint32_t* e) const;
   Outcome any(const LatticePoint& c, const std::uint32_t* b, const std::uint32_t* e) const;
   bool cellCounts(const LatticePoint& c, std::int64_t dx, std::int64_t dy);
-  std::int64_t columns(const Vec2& xy);
+  std::int64_t columns(const Vec2& xy, const detail::InsideRaster& raster);
+  // Counted columns with known cells weighted; `all` receives the unweighted count.
+  double weightedColumns(const Vec2& xy, std::int64_t* all);
 };
 
 bool GraphGain::Impl::nearDisc(const detail::LatticeEdge& e) const {
@@ -219,7 +224,7 @@ bool GraphGain::Impl::cellCounts(const LatticePoint& c, std::int64_t dx, std::in
   return o.found ? o.pass : exitPasses();
 }
 
-std::int64_t GraphGain::Impl::columns(const Vec2& xy) {
+std::int64_t GraphGain::Impl::columns(const Vec2& xy, const detail::InsideRaster& raster) {
   v = toLattice(xy);
   gather();
   index_built = false;
@@ -285,6 +290,21 @@ std::int64_t GraphGain::Impl::columns(const Vec2& xy) {
   return count;
 }
 
+double GraphGain::Impl::weightedColumns(const Vec2& xy, std::int64_t* all) {
+  const double w = config.known_cell_weight;
+  if (w == 1.0) {
+    *all = columns(xy, raster);
+    return static_cast<double>(*all);
+  }
+  const std::int64_t unknown = columns(xy, unknown_raster);
+  if (w == 0.0) {
+    *all = unknown;
+    return static_cast<double>(unknown);
+  }
+  *all = columns(xy, raster);
+  return static_cast<double>(unknown) + w * static_cast<double>(*all - unknown);
+}
+
 GraphGain::GraphGain(const GainConfig& config, double map_resolution)
     : impl_(std::make_unique<Impl>()) {
   config.validate();
@@ -317,7 +337,7 @@ void GraphGain::prepare(const GainContext& context) {
   Impl& m = *impl_;
   if (context.hull == nullptr) throw std::invalid_argument("GraphGain::prepare: no hull given");
   m.prepared = false;
-  m.polygon.assign(*context.hull, m.config.edge_passability);
+  m.polygon.assign(*context.hull, m.config.edge_passability, m.config.beyond_window_passable);
   m.window = context.window;
   if (m.window) {
     // Cells whose centre lies in [min, max), bounds rounded to the millimetre.
@@ -331,6 +351,29 @@ void GraphGain::prepare(const GainContext& context) {
     m.wx1 = m.wy1 = kNoLimit;
   }
   m.raster.build(m.polygon, m.cell, m.wx0, m.wx1, m.wy0, m.wy1, kMaxRasterCells);
+  if (m.config.known_cell_weight < 1.0) {
+    if (context.known == nullptr || !m.window) {
+      throw std::invalid_argument(
+          "GraphGain::prepare: known_cell_weight below 1 needs the window and its known columns");
+    }
+    // One lookup per window cell: the mask marks the cells whose column the map knows.
+    const std::int64_t width = m.wx1 - m.wx0 + 1, height = m.wy1 - m.wy0 + 1;
+    m.known_mask.assign(static_cast<std::size_t>(std::max<std::int64_t>(0, width * height)), 0);
+    std::size_t idx = 0;
+    for (std::int64_t j = m.wy0; j <= m.wy1; ++j) {
+      const double y = static_cast<double>(j * m.cell + m.half) / kLatticeUnitsPerMetre;
+      for (std::int64_t k = m.wx0; k <= m.wx1; ++k, ++idx) {
+        const double x = static_cast<double>(k * m.cell + m.half) / kLatticeUnitsPerMetre;
+        m.known_mask[idx] = context.known->at(x, y) ? 1 : 0;
+      }
+    }
+    if (!m.unknown_raster.build(m.polygon, m.cell, m.wx0, m.wx1, m.wy0, m.wy1, kMaxRasterCells,
+                                &m.known_mask)) {
+      throw std::invalid_argument(
+          "GraphGain::prepare: the window is too large for the known "
+          "cells' raster");
+    }
+  }
   m.near.reserve(m.polygon.edges().size());
   m.prepared = true;
 }
@@ -339,7 +382,8 @@ std::int64_t GraphGain::countColumns(const Vec3& viewpoint) {
   Impl& m = *impl_;
   if (!m.prepared) throw std::logic_error("GraphGain: evaluate() before prepare()");
   if (!viewpoint.allFinite() || !isLatticeRepresentable(viewpoint.head<2>())) return 0;
-  return m.columns(viewpoint.head<2>());
+  std::int64_t all = 0;
+  return static_cast<std::int64_t>(std::llround(m.weightedColumns(viewpoint.head<2>(), &all)));
 }
 
 GainValue GraphGain::evaluate(const Vec3& viewpoint) {
@@ -351,8 +395,10 @@ GainValue GraphGain::evaluate(const Vec3& viewpoint) {
                                          m.config.slab_above_m, m.window)
                                   .count();
   if (levels <= 0) return g;
-  g.cells = m.columns(viewpoint.head<2>()) * levels;
-  const double volume = static_cast<double>(g.cells) * m.cell_volume;
+  std::int64_t all = 0;
+  const double counted = m.weightedColumns(viewpoint.head<2>(), &all);
+  g.cells = all * levels;
+  const double volume = counted * static_cast<double>(levels) * m.cell_volume;
   g.volume_m3 = volume < m.min_volume ? 0.0 : volume;
   return g;
 }

@@ -8,22 +8,33 @@ namespace gg::gain::detail {
 
 bool InsideRaster::build(const LatticePolygon& polygon, std::int64_t cell, std::int64_t kx0,
                          std::int64_t kx1, std::int64_t ky0, std::int64_t ky1,
-                         std::int64_t max_cells) {
+                         std::int64_t max_cells, const std::vector<std::uint8_t>* mask) {
   valid_ = false;
   width_ = height_ = 0;
   const std::int64_t h = cell / 2;
-  if (polygon.edges().empty()) {
-    valid_ = true;  // no interior and no edge: every cell is outside
-    return true;
-  }
-  // Only cells whose centre lies in the polygon's bounding box can be inside or on it.
-  x0_ = std::max(kx0, ceilDiv(polygon.minX() - h, cell));
-  y0_ = std::max(ky0, ceilDiv(polygon.minY() - h, cell));
-  const std::int64_t x1 = std::min(kx1, floorDiv(polygon.maxX() - h, cell));
-  const std::int64_t y1 = std::min(ky1, floorDiv(polygon.maxY() - h, cell));
-  if (x1 < x0_ || y1 < y0_) {
-    valid_ = true;
-    return true;
+  std::int64_t x1 = kx1, y1 = ky1;
+  if (mask != nullptr) {
+    // Masked cells may lie anywhere in the block, so the raster covers all of it.
+    x0_ = kx0;
+    y0_ = ky0;
+    if (x1 < x0_ || y1 < y0_) {
+      valid_ = true;
+      return true;
+    }
+  } else {
+    if (polygon.edges().empty()) {
+      valid_ = true;  // no interior and no edge: every cell is outside
+      return true;
+    }
+    // Only cells whose centre lies in the polygon's bounding box can be inside or on it.
+    x0_ = std::max(kx0, ceilDiv(polygon.minX() - h, cell));
+    y0_ = std::max(ky0, ceilDiv(polygon.minY() - h, cell));
+    x1 = std::min(kx1, floorDiv(polygon.maxX() - h, cell));
+    y1 = std::min(ky1, floorDiv(polygon.maxY() - h, cell));
+    if (x1 < x0_ || y1 < y0_) {
+      valid_ = true;
+      return true;
+    }
   }
   if ((x1 - x0_ + 1) > max_cells / (y1 - y0_ + 1)) return false;
   width_ = x1 - x0_ + 1;
@@ -82,6 +93,16 @@ bool InsideRaster::build(const LatticePolygon& polygon, std::int64_t cell, std::
       if (r % q != 0) continue;
       const Int128 k = r / q;
       if (k >= x0_ && k <= x1) row[static_cast<std::size_t>(k - x0_)] = kEdge;
+    }
+  }
+  if (mask != nullptr) {
+    const std::size_t block_width = static_cast<std::size_t>(kx1 - kx0 + 1);
+    for (std::int64_t j = 0; j < height_; ++j) {
+      std::uint8_t* row = &cells_[static_cast<std::size_t>(j * width_)];
+      const std::uint8_t* m = &(*mask)[static_cast<std::size_t>(j) * block_width];
+      for (std::int64_t i = 0; i < width_; ++i) {
+        if (row[i] == kOut && m[i] != 0) row[i] = kMasked;
+      }
     }
   }
   outside_before_.assign(static_cast<std::size_t>(height_) * stride, 0);

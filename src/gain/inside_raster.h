@@ -11,7 +11,9 @@
 namespace gg::gain::detail {
 
 /// Cell states of the raster; kOut is 0 so that cells beyond the raster read as outside.
-enum RasterCell : std::uint8_t { kOut = 0, kIn = 1, kEdge = 2 };
+/// kMasked: an outside cell that a mask excludes from every count (a cell the map knows, when
+/// known cells are worth nothing).
+enum RasterCell : std::uint8_t { kOut = 0, kIn = 1, kEdge = 2, kMasked = 3 };
 
 /// A scanline raster of LatticePolygon::side() over the cell centres (k * cell + cell / 2) of a
 /// block of cells. It gives exactly the same answer as side() for every cell: the parity comes
@@ -21,8 +23,11 @@ class InsideRaster {
  public:
   /// Rasterises `polygon` over the cells [kx0, kx1] x [ky0, ky1] clipped to its bounding box.
   /// Returns false (and stays invalid) when that block has more than `max_cells` cells.
+  /// With a `mask` (row-major over the whole block, 1 = excluded) the raster covers the whole
+  /// block, and the outside cells the mask excludes become kMasked: no count includes them.
   bool build(const LatticePolygon& polygon, std::int64_t cell, std::int64_t kx0, std::int64_t kx1,
-             std::int64_t ky0, std::int64_t ky1, std::int64_t max_cells);
+             std::int64_t ky0, std::int64_t ky1, std::int64_t max_cells,
+             const std::vector<std::uint8_t>* mask = nullptr);
 
   bool valid() const { return valid_; }
   /// Row ky of the block (cells x0() .. x0() + width() - 1), or nullptr outside the block.

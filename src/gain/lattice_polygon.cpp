@@ -10,7 +10,10 @@
 namespace gg::gain::detail {
 namespace {
 
-bool vertexPassable(const hull::LabeledPolygon& p, std::size_t i) { return p.passable(i); }
+bool vertexPassable(const hull::LabeledPolygon& p, std::size_t i, bool beyond_window_passable) {
+  return p.passable(i) ||
+         (beyond_window_passable && p.blocked[i] == 0 && p.labels[i] == PointLabel::kBeyondWindow);
+}
 
 // Closed segments [a, b] and [c, d] share a point (exact).
 bool segmentsMeet(const LatticePoint& a, const LatticePoint& b, const LatticePoint& c,
@@ -33,7 +36,8 @@ bool segmentsMeet(const LatticePoint& a, const LatticePoint& b, const LatticePoi
 
 }  // namespace
 
-void LatticePolygon::assign(const hull::LabeledPolygon& polygon, EdgePassability passability) {
+void LatticePolygon::assign(const hull::LabeledPolygon& polygon, EdgePassability passability,
+                            bool beyond_window_passable) {
   const std::size_t n = polygon.vertices.size();
   if (polygon.labels.size() != n || polygon.blocked.size() != n) {
     throw std::invalid_argument("GraphGain: LabeledPolygon has " + std::to_string(n) +
@@ -72,8 +76,8 @@ void LatticePolygon::assign(const hull::LabeledPolygon& polygon, EdgePassability
       e.x1 = std::max(e.a.x, e.b.x);
       e.y0 = std::min(e.a.y, e.b.y);
       e.y1 = std::max(e.a.y, e.b.y);
-      const bool pi = vertexPassable(polygon, i);
-      const bool pj = vertexPassable(polygon, j);
+      const bool pi = vertexPassable(polygon, i, beyond_window_passable);
+      const bool pj = vertexPassable(polygon, j, beyond_window_passable);
       e.passable = passability == EdgePassability::kBoth ? (pi && pj) : (pi || pj);
     }
   }

@@ -27,7 +27,9 @@ class LatticePolygon {
  public:
   /// @throws std::invalid_argument for a non-finite or out-of-range vertex, or label/blocked
   /// arrays whose sizes differ from the vertex count.
-  void assign(const hull::LabeledPolygon& polygon, EdgePassability passability);
+  /// `beyond_window_passable`: beyond_window vertices let the view through as well.
+  void assign(const hull::LabeledPolygon& polygon, EdgePassability passability,
+              bool beyond_window_passable = false);
 
   const std::vector<LatticePoint>& vertices() const { return vertices_; }
   const std::vector<LatticeEdge>& edges() const { return edges_; }

@@ -141,10 +141,12 @@ void forEachCellInRange(const MmPoint& v, std::int64_t s, std::int64_t r,
   }
 }
 
-// The Graph Gain of one viewpoint, straight from the definition.
+// The Graph Gain of one viewpoint, straight from the definition. `known`: the map's known
+// columns, weighted by config.known_cell_weight (needed when the weight is below 1).
 inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3& viewpoint,
                                 const GainConfig& config, double map_resolution,
-                                const std::optional<Aabb>& window) {
+                                const std::optional<Aabb>& window,
+                                const KnownColumns* known = nullptr) {
   GainValue out;
   if (!viewpoint.allFinite() || std::abs(viewpoint.x()) > 1e6 || std::abs(viewpoint.y()) > 1e6) {
     return out;
@@ -157,9 +159,23 @@ inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3&
   const std::size_t n = ring.size();
   const std::size_t edges = n >= 3 ? n : 0;
   std::vector<bool> pass(edges);
+  // A vertex is passable by its label: successful or unknown, or beyond_window when the
+  // config lets the window's edge through, and never when the narrow-gap filter blocked it.
+  const auto vertexPasses = [&](std::size_t i) {
+    if (polygon.blocked[i] != 0) return false;
+    switch (polygon.labels[i]) {
+      case PointLabel::kSuccessful:
+      case PointLabel::kUnknown:
+        return true;
+      case PointLabel::kBeyondWindow:
+        return config.beyond_window_passable;
+      default:
+        return false;
+    }
+  };
   for (std::size_t i = 0; i < edges; ++i) {
-    const bool a = polygon.passable(i);
-    const bool b = polygon.passable((i + 1) % n);
+    const bool a = vertexPasses(i);
+    const bool b = vertexPasses((i + 1) % n);
     pass[i] = config.edge_passability == EdgePassability::kBoth ? (a && b) : (a || b);
   }
   // The exit rule: every edge nearest to v passable (computed when first needed).
@@ -182,7 +198,7 @@ inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3&
     exit_pass = all ? 1 : 0;
     return all;
   };
-  std::int64_t columns = 0;
+  std::int64_t columns = 0, known_columns = 0;
   forEachCellInRange(v, s, r, window, [&](const MmPoint& c) {
     const Wide dx = c.x - v.x, dy = c.y - v.y;
     if (naiveSide(ring, c) != NaiveSide::kOutside) return;
@@ -217,8 +233,16 @@ inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3&
       }
     }
     if (!found) counts = exitPass();
-    if (counts) ++columns;
+    if (!counts) return;
+    const bool is_known =
+        config.known_cell_weight < 1.0 && known != nullptr &&
+        known->at(static_cast<double>(c.x) / 1000.0, static_cast<double>(c.y) / 1000.0);
+    ++(is_known ? known_columns : columns);
   });
+  // Counted cells: the unknown ones, and the known ones unless they are worth nothing.
+  const double weighted =
+      static_cast<double>(columns) + config.known_cell_weight * static_cast<double>(known_columns);
+  if (config.known_cell_weight > 0.0) columns += known_columns;
   // z levels of DSVP's slab at the map resolution, within the window.
   double lo = viewpoint.z() - config.slab_below_m;
   double hi = viewpoint.z() + config.slab_above_m;
@@ -231,7 +255,7 @@ inline GainValue naiveGraphGain(const hull::LabeledPolygon& polygon, const Vec3&
   const std::int64_t levels = std::max<std::int64_t>(0, last - first + 1);
   out.cells = columns * levels;
   const double sm = static_cast<double>(s) / 1000.0;
-  const double volume = static_cast<double>(out.cells) * (sm * sm * map_resolution);
+  const double volume = weighted * static_cast<double>(levels) * (sm * sm * map_resolution);
   const double threshold =
       config.min_effective_gain * map_resolution * map_resolution * map_resolution;
   out.volume_m3 = volume < threshold ? 0.0 : volume;

@@ -103,6 +103,7 @@ class ExplorationRanker {
   bool adoptTreePaths(const ExplorationTree& tree, RankingResult* out);
   void densities(const ExplorationTree& tree);
   const ExplorationTree& inMapFrame(const ExplorationTree& tree);
+  void readKnownColumns(const Vec3& robot, const Aabb& window);
 
   GainConfig config_;
   hull::HullConfig hull_config_;
@@ -110,6 +111,8 @@ class ExplorationRanker {
   std::optional<Vec2> direction_;
   hull::LabeledPolygon hull_;
   Vec3 frame_origin_ = Vec3::Zero();
+  const map::OccupancyMap* map_ = nullptr;  // the map constructor's; Graph Gain's known columns
+  KnownColumns known_;
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
   std::vector<int> predecessor_;

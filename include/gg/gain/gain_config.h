@@ -78,6 +78,17 @@ struct GainConfig {
   double cell_size_m = 0.0;
   CrossingRule crossing_rule = CrossingRule::kNearest;        ///< `crossing_rule`.
   EdgePassability edge_passability = EdgePassability::kBoth;  ///< `edge_passability`.
+  /// Graph Gain: what a counted cell that the map already knows (its voxel at the robot's
+  /// sensor height is free or occupied) is worth, in [0, 1]. 1 (the paper): every cell outside
+  /// the hull counts, whatever the map knows of it; 0: only cells the map has not observed
+  /// count. The map is read once per planning iteration into a 2-D raster of the window
+  /// (GainContext::known), so the gain stays geometry plus O(1) lookups. Below 1 it needs
+  /// `clip_to_window`.
+  double known_cell_weight = 1.0;
+  /// Graph Gain: whether a hull vertex labelled beyond_window lets the view through, as
+  /// successful and unknown vertices do. The paper's Algorithm 4 blocks it (false): the
+  /// window's edge then acts as an obstacle.
+  bool beyond_window_passable = false;
   double min_effective_gain = 10.0;  ///< DSVP kMinEffectiveGain (voxels of the map resolution).
   double vertical_fov_deg = 30.0;    ///< Unknown Gain: the LiDAR's vertical field of view.
   /// Unknown Gain: reproduce DSVP's misplaced bracket, `fabs(dz < rho * tan(fov / 2))`, which

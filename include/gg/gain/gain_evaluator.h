@@ -1,8 +1,10 @@
 #ifndef GG_GAIN_GAIN_EVALUATOR_H_
 #define GG_GAIN_GAIN_EVALUATOR_H_
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "gg/common/types.h"
 #include "gg/hull/labeled_polygon.h"
@@ -21,6 +23,25 @@ struct GainValue {
   bool operator!=(const GainValue& o) const { return !(*this == o); }
 };
 
+/// Which map columns the robot's map already knows, read once per planning iteration (Graph
+/// Gain's GainConfig::known_cell_weight): column (i, j) covers [i r, (i + 1) r) x [j r, (j + 1) r)
+/// in the map frame at the map resolution r, and is known when its voxel at the robot's sensor
+/// height is free or occupied. Columns beyond the raster are unknown.
+struct KnownColumns {
+  double resolution = 0.0;
+  std::int64_t i0 = 0, j0 = 0;  ///< The first column of the raster.
+  std::int64_t width = 0, height = 0;
+  std::vector<std::uint8_t> known;  ///< Row-major, 1 = known.
+
+  /// Whether the column holding (x, y) is known.
+  bool at(double x, double y) const {
+    const auto i = static_cast<std::int64_t>(std::floor(x / resolution)) - i0;
+    const auto j = static_cast<std::int64_t>(std::floor(y / resolution)) - j0;
+    if (i < 0 || j < 0 || i >= width || j >= height) return false;
+    return known[static_cast<std::size_t>(j * width + i)] != 0;
+  }
+};
+
 /// What an evaluator needs besides the viewpoint, fixed for one planning iteration.
 struct GainContext {
   /// The filtered concave hull P_ch; required by Graph Gain, ignored by Unknown Gain. It is
@@ -29,6 +50,9 @@ struct GainContext {
   /// The sliding window [min, max) (world frame); cells outside it are not counted. None: no
   /// clipping.
   std::optional<Aabb> window;
+  /// The map's known columns over the window; required by Graph Gain when
+  /// GainConfig::known_cell_weight is below 1, ignored otherwise. Read during prepare() only.
+  const KnownColumns* known = nullptr;
 };
 
 /// A volumetric gain: one interface for Graph Gain and Unknown Gain (see gain_factory.h).

@@ -25,7 +25,10 @@ namespace gg::gain {
 ///   edge under `crossing_rule`. An edge (closed segment) is crossed when it meets S; an edge
 ///   overlapping S collinearly is crossed at the overlap's point nearest v.
 /// - Edge passability (`edge_passability`): both endpoints LabeledPolygon::passable(), or at
-///   least one.
+///   least one. With `beyond_window_passable` a vertex labelled beyond_window (and not blocked)
+///   is passable too: the window's edge then stops the view no more than a frontier does.
+/// - Known cells (`known_cell_weight` w): a counted cell whose column the map knows
+///   (GainContext::known) adds w instead of 1. w = 1 is the paper: the hull alone decides.
 /// - `nearest`: the crossed edges at the smallest parameter along S decide. Several tie only
 ///   when S passes through a point shared by several edges (a hull vertex, or a crossing of a
 ///   non-simple ring); the cell then counts only when every tied edge is passable. This rule
@@ -47,7 +50,8 @@ namespace gg::gain {
 ///   down-sampling can leave a node there) thus sees outward through its nearest hull edge.
 /// - Degenerate hulls (fewer than 3 vertices) have no interior and no edge: every cell in range
 ///   counts.
-/// - Gain = counted columns x z levels (slabLevels(): DSVP's slab at the map resolution, in the
+/// - Gain = counted (weighted) columns x z levels (slabLevels(): DSVP's slab at the map resolution,
+/// in the
 ///   window) x s^2 x map resolution (m^3). It is 0 when that volume is below
 ///   `min_effective_gain` x resolution^3, the same threshold as Unknown Gain.
 ///
@@ -77,7 +81,8 @@ class GraphGain final : public GainEvaluator {
   void prepare(const GainContext& context) override;
   GainValue evaluate(const Vec3& viewpoint) override;
 
-  /// Counted 2-D cells (columns) of a viewpoint, before z levels and threshold.
+  /// Counted 2-D cells (columns) of a viewpoint, before z levels and threshold, with known cells
+  /// weighted by `known_cell_weight` (rounded to the nearest whole number).
   std::int64_t countColumns(const Vec3& viewpoint);
   /// Cell edge in millimetres.
   std::int64_t cellSizeMm() const;
