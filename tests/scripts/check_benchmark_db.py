@@ -303,6 +303,12 @@ def values(path, roots):
     print("%s: values ok, %d runs" % (path, len(runs)))
 
 
+# The report's Graph/Unknown ratio columns after the gain time on the same trees (run columns,
+# ratios of the means over runs).
+RATIO_KEYS = ["observed_coverage", "graph_reach", "time_to_95", "time_to_99", "reach_time_to_99",
+              "sim_time", "distance"]
+
+
 def recomputed_ratios(db):
     """Per world, what scripts/report's Graph/Unknown table must show, computed in SQL: the
     ratios of the means over runs, and the mean over runs of each run's gain time on the same
@@ -311,7 +317,7 @@ def recomputed_ratios(db):
     worlds = [w for (w,) in db.execute("SELECT name FROM experiments ORDER BY id")]
     for w in worlds:
         row = {}
-        for c in ("observed_coverage", "sim_time", "distance"):
+        for c in RATIO_KEYS:
             a, b = (db.execute("SELECT AVG(r.%s) FROM runs r JOIN experiments e ON "
                                "r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id "
                                "WHERE e.name = ? AND p.name = ?" % c,
@@ -361,8 +367,8 @@ def printed_matches(cell, want, what):
 
 # The report's first table: run column, scale, decimals, per column after world, method, runs.
 SUMMARY_COLUMNS = [("observed_coverage", 100, 2), ("graph_reach", 100, 2), ("sim_time", 1, 1),
-                   ("time_to_99", 1, 1), ("distance", 1, 1), ("collisions", 1, 1),
-                   ("gain_time", 1, 2)]
+                   ("time_to_95", 1, 1), ("time_to_99", 1, 1), ("reach_time_to_99", 1, 1),
+                   ("distance", 1, 1), ("collisions", 1, 1), ("gain_time", 1, 2)]
 
 
 def mean_std_sql(db, column, world, planner):
@@ -388,7 +394,7 @@ def report(path, summary_path):
         summary_path, sorted(rows), sorted(want))
     for w, v in want.items():
         cells = rows[w]
-        for i, k in enumerate(("same_trees", "observed_coverage", "sim_time", "distance")):
+        for i, k in enumerate(["same_trees"] + RATIO_KEYS):
             printed_matches(cells[1 + i], v[k], "%s: %s %s ratio" % (summary_path, w, k))
     # Mean +- std over seeds per world and method: a row for each the database holds.
     pairs = sorted(db.execute("SELECT DISTINCT e.name, p.name FROM runs r JOIN experiments e ON "

@@ -166,7 +166,9 @@ reject report ratio_coverage "UPDATE runs SET observed_coverage = 0.5 WHERE plan
 reject report ratio_time "UPDATE runs SET sim_time = sim_time + 1 WHERE plannerid = $graph" "sim_time ratio"
 reject report ratio_same_trees "UPDATE runs SET shadow_gain_time = 3 * shadow_gain_time" "same_trees ratio"
 reject report status_count "UPDATE runs SET status = 5 WHERE id = 1" "runs of status 6, database 0"
-reject report reach_mean "UPDATE runs SET graph_reach = graph_reach - 0.2 WHERE id = 1" "graph_reach mean"
+reject report reach_ratio "UPDATE runs SET graph_reach = graph_reach - 0.2 WHERE id = 1" "graph_reach ratio"
+# Both methods' reach halved: the ratio stands, the means do not.
+reject report reach_mean "UPDATE runs SET graph_reach = 0.5 * graph_reach" "graph_reach mean"
 # A second copy of a run (without gain times, so that every mean and ratio stays the same).
 reject report run_count "CREATE TEMP TABLE t AS SELECT * FROM runs WHERE id = 1; UPDATE t SET id = (SELECT MAX(id) + 1 FROM runs), gain_time = NULL, shadow_gain_time = NULL; INSERT INTO runs SELECT * FROM t" "GraphGain: 1 runs, database 2"
 # On the 2-seed campaign: the longer Graph Gain run 1 m longer, the other 1 m shorter, keep the
