@@ -25,6 +25,7 @@ struct LocalStage::Impl {
   std::shared_ptr<GainRanker> gain_ranker;
   std::shared_ptr<ExplorationRRG> planner;
   bool has_graph = false;
+  std::optional<VchMemory> memory;  // LocalStageConfig::global_vch_memory
 };
 
 namespace {
@@ -126,6 +127,7 @@ LocalStage::LocalStage(const map::OccupancyMap& map,
   s.planner->setMode(ExplorationRRG::Mode::kExploration);
   s.planner->setRanker(s.gain_ranker);
   s.planner->setSeed(config.seed);
+  if (config.global_vch_memory) s.memory.emplace(config.hull.downsample_cell);
   s.pdef = std::make_shared<ob::ProblemDefinition>(s.si);
   s.pdef->setGoal(std::make_shared<ExplorationGoal>(s.si));
   s.planner->setProblemDefinition(s.pdef);
@@ -138,6 +140,18 @@ LocalPlan LocalStage::plan(const Vec3& sensor_position, LocalPlanInputs* inputs)
   // DSVP's dynamic expansion: the previous graph seeds the new one and its V_ch is carried
   // over (carryOver() keeps both and drops the rest).
   if (s.has_graph) s.planner->carryOver();
+  if (s.memory) {
+    // The stored points near the new window join what the previous window carries over; the
+    // solve's pruning rule crops and relabels them like the rest.
+    std::vector<VchPoint> carried = s.planner->getCarriedVch();
+    VchWindow window;
+    window.centre = sensor_position.head<2>();
+    window.half_x = s.planner->getWindowHalfX();
+    window.half_y = s.planner->getWindowHalfY();
+    window.margin = s.planner->getCarriedVchMargin();
+    s.memory->appendNear(window, &carried);
+    s.planner->setCarriedVch(std::move(carried));
+  }
   s.pdef->clearStartStates();
   s.pdef->clearSolutionPaths();
   ob::ScopedState<> start(s.si->getStateSpace());
@@ -165,6 +179,7 @@ LocalPlan LocalStage::plan(const Vec3& sensor_position, LocalPlanInputs* inputs)
   out.rankings = s.gain_ranker->totals();
   out.ranking_calls = s.gain_ranker->rankings();
   s.has_graph = !s.planner->getExplorationTree().nodes.empty();
+  if (s.memory) s.memory->record(s.planner->getVch());
   if (status == ob::PlannerStatus::INVALID_START) {
     out.status = LocalPlan::Status::kInvalidStart;
     return out;

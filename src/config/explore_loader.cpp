@@ -89,6 +89,7 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.stall_min_gain = m.number("stall_min_gain", l.stall_min_gain);
   l.return_home = m.boolean("return_home", l.return_home);
   l.planner_time_limit_s = m.number("planner_time_limit_s", l.planner_time_limit_s);
+  l.global_vch_memory = m.boolean("global_vch_memory", l.global_vch_memory);
 }
 
 // Reads an optional section with `read` and rejects its unknown keys.

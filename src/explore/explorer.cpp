@@ -99,6 +99,7 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   local_config.hull = config.hull;
   local_config.seed = config.seed;
   local_config.time_limit_s = config.loop.planner_time_limit_s;
+  local_config.global_vch_memory = config.loop.global_vch_memory;
   local_bounds = truth.bounds();
   local_bounds.max.z() += config.robot.sensor_height;
   local = std::make_unique<planners::LocalStage>(*map, classifier, local_bounds, local_config);

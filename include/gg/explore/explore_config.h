@@ -89,6 +89,9 @@ struct LoopConfig {
   bool return_home = false;
   /// Wall-clock safety limit of one local planning iteration.
   double planner_time_limit_s = 30.0;
+  /// An exploration-wide V_ch memory for the local stage (planners::VchMemory): the successful
+  /// and occupied points of every window, added near the next window. False: the paper's V_ch.
+  bool global_vch_memory = false;
 
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;

@@ -15,6 +15,7 @@
 #include "gg/map/occupancy_map.h"
 #include "gg/map/robot_config.h"
 #include "gg/map/state_classifier.h"
+#include "gg/planners/support/vch_memory.h"
 #include "gg/planners/support/vch_pruning.h"
 
 namespace gg::planners {
@@ -31,6 +32,11 @@ struct LocalStageConfig {
   /// saturation rules long before it in practice; hitting it makes a run non-deterministic, so
   /// LocalPlan reports it.
   double time_limit_s = 30.0;
+  /// Keep an exploration-wide V_ch memory (VchMemory) and add its points near the window to
+  /// each solve's carried V_ch, as the official Graph Gain code does with the global graph's
+  /// vertices. False: the paper's V_ch, the window's graph and failures plus what the pruning
+  /// rule carries from the previous window.
+  bool global_vch_memory = false;
 };
 
 /// Checks planner parameters (declareParam names, as YAML gives them) against ExplorationRRG:
