@@ -253,6 +253,13 @@ std::optional<Termination> Explorer::Impl::returnHome() {
 
 void Explorer::Impl::finish(Termination why) {
   if (result.coverage_samples.empty() || result.coverage_samples.back().t_s < t) sampleCoverage();
+  // The last global iteration may add nodes at the last sample's time: the final sample holds
+  // the final graph's reach, so the series ends where metrics.json's graph_reach does.
+  reach->update(graph.nodes());
+  CoverageSample& last = result.coverage_samples.back();
+  last.graph_reach = reach->fraction();
+  if (!result.reach_time_to_95_s && last.graph_reach >= 0.95) result.reach_time_to_95_s = t;
+  if (!result.reach_time_to_99_s && last.graph_reach >= 0.99) result.reach_time_to_99_s = t;
   result.termination = why;
   result.completed = why != Termination::kInterrupted;
   result.sim_time_s = t;

@@ -1,6 +1,7 @@
 // The exploration loop end to end on a small world at an odd floor height: it completes, covers
 // the world without collisions, is deterministic, and stops when asked.
 #include <atomic>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -49,6 +50,21 @@ TEST_P(ExplorerMethods, ExploresTheTwoRoomsCompletelyWithoutCollisions) {
   ASSERT_FALSE(r.coverage_samples.empty());
   EXPECT_TRUE(r.time_to_95_s.has_value());
   EXPECT_LE(*r.time_to_95_s, r.sim_time_s);
+  // Graph reach over time: it never falls (the global graph only gains nodes), it ends at the
+  // final graph's reach, and its 95 % and 99 % times are those of its samples.
+  double previous = 0.0;
+  std::optional<double> first_95;
+  for (const CoverageSample& c : r.coverage_samples) {
+    EXPECT_GE(c.graph_reach, previous) << "t = " << c.t_s;
+    previous = c.graph_reach;
+    if (!first_95 && c.graph_reach >= 0.95) first_95 = c.t_s;
+  }
+  EXPECT_DOUBLE_EQ(r.coverage_samples.back().graph_reach, r.graph_reach);
+  EXPECT_EQ(r.reach_time_to_95_s, first_95);
+  EXPECT_EQ(r.reach_time_to_99_s.has_value(), r.graph_reach >= 0.99);
+  if (r.reach_time_to_99_s) {
+    EXPECT_LE(*r.reach_time_to_99_s, r.sim_time_s);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothGains, ExplorerMethods,
