@@ -145,6 +145,7 @@ Section gainSection(const gain::GainConfig& g) {
       .text("edge_passability", toString(g.edge_passability))
       .real("known_cell_weight", g.known_cell_weight)
       .flag("beyond_window_passable", g.beyond_window_passable)
+      .real("hull_wall_radius_m", g.hull_wall_radius_m)
       .real("min_effective_gain", g.min_effective_gain)
       .real("vertical_fov_deg", g.vertical_fov_deg)
       .flag("reproduce_dsvp_fov_bug", g.reproduce_dsvp_fov_bug)

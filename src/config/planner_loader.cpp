@@ -68,6 +68,7 @@ void readGain(YamlMap& g, gain::GainConfig& c) {
       gain::parseEdgePassability(g.string("edge_passability", toString(c.edge_passability)));
   c.known_cell_weight = g.number("known_cell_weight", c.known_cell_weight);
   c.beyond_window_passable = g.boolean("beyond_window_passable", c.beyond_window_passable);
+  c.hull_wall_radius_m = g.number("hull_wall_radius_m", c.hull_wall_radius_m);
   c.min_effective_gain = g.number("min_effective_gain", c.min_effective_gain);
   c.vertical_fov_deg = g.number("vertical_fov_deg", c.vertical_fov_deg);
   c.reproduce_dsvp_fov_bug = g.boolean("reproduce_dsvp_fov_bug", c.reproduce_dsvp_fov_bug);

@@ -164,6 +164,16 @@ const ExplorationTree& ExplorationRanker::inMapFrame(const ExplorationTree& tree
 }
 
 void ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) {
+  // One raster per solve: the planner ranks its graph many times in one solve (from
+  // min_new_nodes_with_gain on), with the same root and the same map.
+  if (known_valid_ && robot == known_robot_ && map_->revision() == known_revision_ &&
+      map_->forgetRevision() == known_forget_revision_) {
+    return;
+  }
+  known_valid_ = true;
+  known_robot_ = robot;
+  known_revision_ = map_->revision();
+  known_forget_revision_ = map_->forgetRevision();
   // One lookup per map column of the window, at the robot's sensor height (map frame keys:
   // index + 2^15, OctoMap's tree_max_val at depth 16).
   constexpr std::int64_t kKeyOffset = 32768;
@@ -180,9 +190,57 @@ void ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) 
   for (std::int64_t j = 0; j < known_.height; ++j) {
     for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
       const octomap::OcTreeKey k(key(known_.i0 + i), key(known_.j0 + j), kz);
-      known_.known[idx] = map_->cellState(k) != CellState::kUnknown ? 1 : 0;
+      const CellState c = map_->cellState(k);
+      known_.known[idx] = c == CellState::kUnknown ? 0 : (c == CellState::kOccupied ? 2 : 1);
     }
   }
+}
+
+const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree, double z) {
+  // V_ch's points bucketed by x/y cells of the radius, so each wall column looks at 3 x 3 buckets.
+  const double r = config_.hull_wall_radius_m;
+  const auto bucket = [r](double x, double y) {
+    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / r)));
+    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(y / r)));
+    return (ix << 32) ^ (iy & 0xffffffffu);
+  };
+  // Emptied, not cleared, so that the buckets' storage is reused from one ranking to the next.
+  for (auto& entry : wall_buckets_) entry.second.clear();
+  for (const TreeNode& n : tree.nodes) {
+    wall_buckets_[bucket(n.position.x(), n.position.y())].push_back(n.position.head<2>());
+  }
+  for (const ExpansionFailure& f : tree.failures) {
+    wall_buckets_[bucket(f.position.x(), f.position.y())].push_back(f.position.head<2>());
+  }
+  wall_tree_ = tree;
+  const double res = known_.resolution;
+  std::size_t idx = 0;
+  for (std::int64_t j = 0; j < known_.height; ++j) {
+    for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
+      if (known_.known[idx] != 2) continue;
+      const Vec2 c((static_cast<double>(known_.i0 + i) + 0.5) * res,
+                   (static_cast<double>(known_.j0 + j) + 0.5) * res);
+      bool near = false;
+      for (int dx = -1; dx <= 1 && !near; ++dx) {
+        for (int dy = -1; dy <= 1 && !near; ++dy) {
+          const auto it = wall_buckets_.find(bucket(c.x() + dx * r, c.y() + dy * r));
+          if (it == wall_buckets_.end()) continue;
+          for (const Vec2& p : it->second) {
+            if ((p - c).squaredNorm() <= r * r) {
+              near = true;
+              break;
+            }
+          }
+        }
+      }
+      if (!near) continue;
+      ExpansionFailure wall;
+      wall.position = Vec3(c.x(), c.y(), z);
+      wall.label = PointLabel::kOccupied;
+      wall_tree_.failures.push_back(wall);
+    }
+  }
+  return wall_tree_;
 }
 
 RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
@@ -201,22 +259,24 @@ RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
     context.window = window;
   }
   if (config_.method == GainMethod::kGraph) {
-    const Clock::time_point t0 = Clock::now();
-    hull_ = hull::buildHull(tree, hull_config_);
-    out.hull_vertices = hull_.size();
-    context.hull = &hull_;
-    out.timings.hull_ms = msSince(t0);
-    if (config_.known_cell_weight < 1.0) {
+    const bool walls = config_.hull_wall_radius_m > 0.0;
+    if (config_.known_cell_weight < 1.0 || walls) {
       if (map_ == nullptr || !context.window) {
         throw std::invalid_argument(
-            "ExplorationRanker: known_cell_weight below 1 needs the map and the window");
+            "ExplorationRanker: known_cell_weight below 1 and hull_wall_radius_m above 0 need "
+            "the map and the window");
       }
       // Timed as gain: the raster is the Graph Gain's one read of the map per iteration.
       const Clock::time_point t_known = Clock::now();
       readKnownColumns(robot, *context.window);
-      context.known = &known_;
+      if (config_.known_cell_weight < 1.0) context.known = &known_;
       out.timings.gain_ms += msSince(t_known);
     }
+    const Clock::time_point t0 = Clock::now();
+    hull_ = hull::buildHull(walls ? withWalls(tree, robot.z()) : tree, hull_config_);
+    out.hull_vertices = hull_.size();
+    context.hull = &hull_;
+    out.timings.hull_ms = msSince(t0);
   } else {
     hull_ = hull::LabeledPolygon();
   }

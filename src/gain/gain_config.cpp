@@ -108,6 +108,10 @@ void GainConfig::validate() const {
                 edge_passability == EdgePassability::kAtLeastOne,
             "edge_passability must be both or at_least_one");
   c.inRange("known_cell_weight", known_cell_weight, 0.0, 1.0);
+  c.inRange("hull_wall_radius_m", hull_wall_radius_m, 0.0, 5.0);
+  c.require(hull_wall_radius_m == 0.0 || clip_to_window || !std::isfinite(hull_wall_radius_m),
+            "hull_wall_radius_m above 0 needs clip_to_window: the walls are read over the "
+            "sliding window");
   c.require(known_cell_weight == 1.0 || clip_to_window || !std::isfinite(known_cell_weight),
             "known_cell_weight below 1 needs clip_to_window: the known cells are read over the "
             "sliding window");
@@ -126,7 +130,8 @@ bool GainConfig::operator==(const GainConfig& o) const {
          crossing_rule == o.crossing_rule && edge_passability == o.edge_passability &&
          known_cell_weight == o.known_cell_weight &&
          beyond_window_passable == o.beyond_window_passable &&
-         min_effective_gain == o.min_effective_gain && vertical_fov_deg == o.vertical_fov_deg &&
+         hull_wall_radius_m == o.hull_wall_radius_m && min_effective_gain == o.min_effective_gain &&
+         vertical_fov_deg == o.vertical_fov_deg &&
          reproduce_dsvp_fov_bug == o.reproduce_dsvp_fov_bug && clip_to_window == o.clip_to_window &&
          window_half_extent_m == o.window_half_extent_m && ranking == o.ranking;
 }

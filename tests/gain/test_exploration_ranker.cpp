@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "support/map_builders.h"
 #include <gtest/gtest.h>
 
 #include "gg/gain/dtw.h"
@@ -198,6 +199,52 @@ TEST(ExplorationRankerTest, RealGainsOnAnEmptyMap) {
     const RankingResult r = ranker.rank(tinyTree());
     EXPECT_GE(r.best, 0) << toString(method);
     EXPECT_GT(r.volumetric_gain[3], 0.0) << toString(method);
+  }
+}
+
+TEST(ExplorationRankerTest, WallsTheMapKnowsJoinTheHullAndBlockTheView) {
+  // A row of nodes along y = 0 up to x = 2.4, and a wall the map knows at x = 3.0 ... 3.3 (the
+  // sensor-height layer), which no extension hit. Without the walls the hull's east side is
+  // made of successful nodes and the view passes; with them, the wall columns within 1 m of a
+  // node join V_ch as occupied points and the east side is the wall.
+  map::OccupancyMap m{map::MapConfig()};
+  test::fillBox(m, Vec3(3.0, -3.0, 0.6), Vec3(3.3, 3.0, 0.9), CellState::kOccupied);
+  ExplorationTree t;
+  for (int i = 0; i <= 4; ++i) {
+    t.nodes.push_back({Vec3(0.6 * i, 0.0, 0.75), i - 1, 0.0});
+    t.nodes.push_back({Vec3(0.6 * i, 0.9, 0.75), 2 * i, 0.0});
+    t.nodes.push_back({Vec3(0.6 * i, -0.9, 0.75), 2 * i, 0.0});
+  }
+  // Re-link the parents: node k's parent is the node before it on the row along y = 0.
+  for (std::size_t k = 0; k < t.nodes.size(); ++k) {
+    t.nodes[k].parent = k == 0 ? -1 : static_cast<int>(k % 3 == 0 ? k - 3 : k - k % 3);
+  }
+  const std::size_t east = 12;  // the node at (2.4, 0)
+  ASSERT_EQ(t.nodes[east].position.x(), 2.4);
+  GainConfig c;
+  c.method = GainMethod::kGraph;
+  c.min_effective_gain = 0.0;
+  ExplorationRanker plain(m, c);
+  const RankingResult without = plain.rank(t);
+  int occupied = 0;
+  for (const PointLabel l : plain.lastHull().labels) occupied += l == PointLabel::kOccupied;
+  EXPECT_EQ(occupied, 0);
+  c.hull_wall_radius_m = 1.0;
+  ExplorationRanker walled(m, c);
+  const RankingResult with = walled.rank(t);
+  occupied = 0;
+  for (std::size_t i = 0; i < walled.lastHull().size(); ++i) {
+    if (walled.lastHull().labels[i] != PointLabel::kOccupied) continue;
+    ++occupied;
+    EXPECT_NEAR(walled.lastHull().vertices[i].x(), 3.15, 0.3);
+  }
+  EXPECT_GE(occupied, 2);
+  EXPECT_GT(without.volumetric_gain[east], 0.0);
+  EXPECT_LT(with.volumetric_gain[east], without.volumetric_gain[east]);
+  // A wall only ever takes view away (every node, including the west ones whose 5 m reach
+  // also passes the wall).
+  for (std::size_t k = 0; k < t.nodes.size(); ++k) {
+    EXPECT_LE(with.volumetric_gain[k], without.volumetric_gain[k]) << "node " << k;
   }
 }
 

@@ -1,8 +1,10 @@
 #ifndef GG_GAIN_EXPLORATION_RANKER_H_
 #define GG_GAIN_EXPLORATION_RANKER_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "gg/common/exploration_tree.h"
@@ -104,6 +106,8 @@ class ExplorationRanker {
   void densities(const ExplorationTree& tree);
   const ExplorationTree& inMapFrame(const ExplorationTree& tree);
   void readKnownColumns(const Vec3& robot, const Aabb& window);
+  // The tree with the map's occupied columns near V_ch added as occupied failures (walls).
+  const ExplorationTree& withWalls(const ExplorationTree& tree, double z);
 
   GainConfig config_;
   hull::HullConfig hull_config_;
@@ -113,6 +117,12 @@ class ExplorationRanker {
   Vec3 frame_origin_ = Vec3::Zero();
   const map::OccupancyMap* map_ = nullptr;  // the map constructor's; Graph Gain's known columns
   KnownColumns known_;
+  // What known_ was read for (readKnownColumns() reads again only when one of them changed).
+  bool known_valid_ = false;
+  Vec3 known_robot_ = Vec3::Zero();
+  std::uint64_t known_revision_ = 0, known_forget_revision_ = 0;
+  ExplorationTree wall_tree_;  // withWalls()' copy, reused
+  std::unordered_map<std::uint64_t, std::vector<Vec2>> wall_buckets_;
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
   std::vector<int> predecessor_;

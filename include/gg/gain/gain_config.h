@@ -89,6 +89,12 @@ struct GainConfig {
   /// successful and unknown vertices do. The paper's Algorithm 4 blocks it (false): the
   /// window's edge then acts as an obstacle.
   bool beyond_window_passable = false;
+  /// Graph Gain: map walls in the hull. The map's occupied columns (at the robot's sensor
+  /// height) within this distance (m, x/y) of a V_ch point join V_ch as occupied points, so the
+  /// hull runs along the walls the map knows, not only where an extension happened to fail, and
+  /// a wall blocks the view beyond it. 0 (the paper): V_ch is the graph and its failures alone.
+  /// Above 0 it needs `clip_to_window` (the columns are read over the window).
+  double hull_wall_radius_m = 0.0;
   double min_effective_gain = 10.0;  ///< DSVP kMinEffectiveGain (voxels of the map resolution).
   double vertical_fov_deg = 30.0;    ///< Unknown Gain: the LiDAR's vertical field of view.
   /// Unknown Gain: reproduce DSVP's misplaced bracket, `fabs(dz < rho * tan(fov / 2))`, which

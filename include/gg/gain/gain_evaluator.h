@@ -31,7 +31,7 @@ struct KnownColumns {
   double resolution = 0.0;
   std::int64_t i0 = 0, j0 = 0;  ///< The first column of the raster.
   std::int64_t width = 0, height = 0;
-  std::vector<std::uint8_t> known;  ///< Row-major, 1 = known.
+  std::vector<std::uint8_t> known;  ///< Row-major: 0 unknown, 1 free, 2 occupied.
 
   /// Whether the column holding (x, y) is known.
   bool at(double x, double y) const {
