@@ -17,6 +17,6 @@ gg_add_library(gain
   SOURCES gain/gain_config.cpp gain/point_in_polygon.cpp gain/slab.cpp gain/lattice_polygon.cpp
           gain/inside_raster.cpp gain/angular_index.cpp gain/sector_outcomes.cpp
           gain/graph_gain.cpp gain/unknown_gain.cpp gain/gain_factory.cpp gain/dtw.cpp
-          gain/exploration_ranker.cpp
+          gain/exploration_ranker.cpp gain/known_columns.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common gg::map gg::hull)

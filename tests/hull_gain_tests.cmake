@@ -50,7 +50,7 @@ gg_add_fuzz_target(fuzz_hull SOURCES fuzz/fuzz_hull.cpp DEPS gg::hull
 gg_add_test(test_gg_gain
   SOURCES gain/test_point_in_polygon.cpp gain/test_graph_gain.cpp gain/test_graph_gain_hull.cpp
           gain/test_graph_gain_oracle.cpp gain/test_paper_literal.cpp gain/test_unknown_gain.cpp
-          gain/test_exploration_ranker.cpp gain/test_gain_config.cpp
+          gain/test_exploration_ranker.cpp gain/test_gain_config.cpp gain/test_known_columns.cpp
   DEPS gg::gain)
 
 # Graph Gain fast == naive on arbitrary polygons, labels, viewpoints and rules; the committed

@@ -41,7 +41,7 @@ void Explorer::Impl::localIteration(IterationRecord& rec) {
   rec.wall.gain_ms = plan.rankings.gain_ms + plan.rankings.score_ms;
   // A ranking that belongs to this tree (an invalid start leaves none).
   const bool ranked = !tree.nodes.empty() && ranking.volumetric_gain.size() == tree.nodes.size();
-  if (ranked) rec.wall.final_gain_ms = ranking.timings.hull_ms + ranking.timings.gain_ms;
+  if (ranked) rec.wall.final_gain_ms = ranking.timings.iterationGainMs();
 
   const auto t0 = Clock::now();
   if (!tree.nodes.empty()) {
@@ -85,7 +85,7 @@ void Explorer::Impl::localIteration(IterationRecord& rec) {
       other.clearExplorationDirection();
     }
     const gain::RankingResult r = other.rank(tree);
-    if (config.shadow_gain) rec.wall.shadow_gain_ms = r.timings.hull_ms + r.timings.gain_ms;
+    if (config.shadow_gain) rec.wall.shadow_gain_ms = r.timings.iterationGainMs();
     const bool graph_decides = config.gain.method == gain::GainMethod::kGraph;
     gain_scratch[graph_decides ? 0 : 1] = ranking.volumetric_gain;
     gain_scratch[graph_decides ? 1 : 0] = r.volumetric_gain;

@@ -11,6 +11,7 @@
 
 #include "gg/gain/dtw.h"
 #include "gg/gain/gain_factory.h"
+#include "gg/gain/known_columns.h"
 #include "gg/hull/hull_builder.h"
 
 namespace gg::gain {
@@ -163,37 +164,19 @@ const ExplorationTree& ExplorationRanker::inMapFrame(const ExplorationTree& tree
   return local_tree_;
 }
 
-void ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) {
+bool ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) {
   // One raster per solve: the planner ranks its graph many times in one solve (from
   // min_new_nodes_with_gain on), with the same root and the same map.
   if (known_valid_ && robot == known_robot_ && map_->revision() == known_revision_ &&
       map_->forgetRevision() == known_forget_revision_) {
-    return;
+    return false;
   }
   known_valid_ = true;
   known_robot_ = robot;
   known_revision_ = map_->revision();
   known_forget_revision_ = map_->forgetRevision();
-  // One lookup per map column of the window, at the robot's sensor height (map frame keys:
-  // index + 2^15, OctoMap's tree_max_val at depth 16).
-  constexpr std::int64_t kKeyOffset = 32768;
-  const double res = map_->resolution();
-  known_.resolution = res;
-  known_.i0 = static_cast<std::int64_t>(std::floor(window.min.x() / res));
-  known_.j0 = static_cast<std::int64_t>(std::floor(window.min.y() / res));
-  known_.width = static_cast<std::int64_t>(std::floor(window.max.x() / res)) - known_.i0 + 1;
-  known_.height = static_cast<std::int64_t>(std::floor(window.max.y() / res)) - known_.j0 + 1;
-  known_.known.assign(static_cast<std::size_t>(known_.width * known_.height), 0);
-  const auto key = [](std::int64_t i) { return static_cast<octomap::key_type>(i + kKeyOffset); };
-  const octomap::key_type kz = key(static_cast<std::int64_t>(std::floor(robot.z() / res)));
-  std::size_t idx = 0;
-  for (std::int64_t j = 0; j < known_.height; ++j) {
-    for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
-      const octomap::OcTreeKey k(key(known_.i0 + i), key(known_.j0 + j), kz);
-      const CellState c = map_->cellState(k);
-      known_.known[idx] = c == CellState::kUnknown ? 0 : (c == CellState::kOccupied ? 2 : 1);
-    }
-  }
+  gain::readKnownColumns(*map_, robot.z(), window, &known_);
+  return true;
 }
 
 const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree, double z) {
@@ -268,9 +251,13 @@ RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
       }
       // Timed as gain: the raster is the Graph Gain's one read of the map per iteration.
       const Clock::time_point t_known = Clock::now();
-      readKnownColumns(robot, *context.window);
+      if (readKnownColumns(robot, *context.window)) {
+        known_read_ms_ = msSince(t_known);
+        out.timings.known_ms = known_read_ms_;
+        out.timings.gain_ms += known_read_ms_;
+      }
+      out.timings.known_raster_ms = known_read_ms_;
       if (config_.known_cell_weight < 1.0) context.known = &known_;
-      out.timings.gain_ms += msSince(t_known);
     }
     const Clock::time_point t0 = Clock::now();
     hull_ = hull::buildHull(walls ? withWalls(tree, robot.z()) : tree, hull_config_);

@@ -23,6 +23,15 @@ struct RankingTimings {
   double gain_ms = 0.0;   ///< prepare() and the volumetric gain of every node.
   double score_ms = 0.0;  ///< Shortest paths, DSVP's transforms and the path scores.
   double total_ms = 0.0;
+  /// Graph Gain: reading the map's known columns, part of gain_ms; 0 when this ranking reused
+  /// the raster its solve read already (the map and the root did not change).
+  double known_ms = 0.0;
+  /// What reading the raster this ranking used cost, whether this ranking read it or reused it.
+  double known_raster_ms = 0.0;
+
+  /// Hull + gain of one ranking with the raster's read counted once, as a planning iteration
+  /// pays for it whichever of its rankings read it: the per-iteration gain time.
+  double iterationGainMs() const { return hull_ms + gain_ms - known_ms + known_raster_ms; }
 };
 
 /// The outcome of rank(): one entry per node of the tree, in the tree's order.
@@ -105,7 +114,8 @@ class ExplorationRanker {
   bool adoptTreePaths(const ExplorationTree& tree, RankingResult* out);
   void densities(const ExplorationTree& tree);
   const ExplorationTree& inMapFrame(const ExplorationTree& tree);
-  void readKnownColumns(const Vec3& robot, const Aabb& window);
+  // Reads known_ for this root and window; false when the raster already read still holds.
+  bool readKnownColumns(const Vec3& robot, const Aabb& window);
   // The tree with the map's occupied columns near V_ch added as occupied failures (walls).
   const ExplorationTree& withWalls(const ExplorationTree& tree, double z);
 
@@ -121,7 +131,8 @@ class ExplorationRanker {
   bool known_valid_ = false;
   Vec3 known_robot_ = Vec3::Zero();
   std::uint64_t known_revision_ = 0, known_forget_revision_ = 0;
-  ExplorationTree wall_tree_;  // withWalls()' copy, reused
+  double known_read_ms_ = 0.0;  // what the last read of known_ cost
+  ExplorationTree wall_tree_;   // withWalls()' copy, reused
   std::unordered_map<std::uint64_t, std::vector<Vec2>> wall_buckets_;
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
