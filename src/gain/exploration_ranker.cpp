@@ -176,6 +176,28 @@ bool ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) 
   known_revision_ = map_->revision();
   known_forget_revision_ = map_->forgetRevision();
   gain::readKnownColumns(*map_, robot.z(), window, &known_);
+  ++known_.revision;
+  // The wall candidates for withWalls(): the occupied columns, one per cell of the hull's
+  // down-sampling grid (the hull input keeps one point per cell anyway), read once per raster.
+  wall_columns_.clear();
+  if (config_.hull_wall_radius_m > 0.0) {
+    const double res = known_.resolution;
+    const double cell = hull_config_.downsample_cell;
+    wall_cells_.clear();
+    std::size_t idx = 0;
+    for (std::int64_t j = 0; j < known_.height; ++j) {
+      for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
+        if (known_.known[idx] != 2) continue;
+        const Vec2 c((static_cast<double>(known_.i0 + i) + 0.5) * res,
+                     (static_cast<double>(known_.j0 + j) + 0.5) * res);
+        const auto kx =
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.x() / cell)));
+        const auto ky =
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.y() / cell)));
+        if (wall_cells_.insert((kx << 32) ^ (ky & 0xffffffffu)).second) wall_columns_.push_back(c);
+      }
+    }
+  }
   return true;
 }
 
@@ -196,32 +218,25 @@ const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree,
     wall_buckets_[bucket(f.position.x(), f.position.y())].push_back(f.position.head<2>());
   }
   wall_tree_ = tree;
-  const double res = known_.resolution;
-  std::size_t idx = 0;
-  for (std::int64_t j = 0; j < known_.height; ++j) {
-    for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
-      if (known_.known[idx] != 2) continue;
-      const Vec2 c((static_cast<double>(known_.i0 + i) + 0.5) * res,
-                   (static_cast<double>(known_.j0 + j) + 0.5) * res);
-      bool near = false;
-      for (int dx = -1; dx <= 1 && !near; ++dx) {
-        for (int dy = -1; dy <= 1 && !near; ++dy) {
-          const auto it = wall_buckets_.find(bucket(c.x() + dx * r, c.y() + dy * r));
-          if (it == wall_buckets_.end()) continue;
-          for (const Vec2& p : it->second) {
-            if ((p - c).squaredNorm() <= r * r) {
-              near = true;
-              break;
-            }
+  for (const Vec2& c : wall_columns_) {
+    bool near = false;
+    for (int dx = -1; dx <= 1 && !near; ++dx) {
+      for (int dy = -1; dy <= 1 && !near; ++dy) {
+        const auto it = wall_buckets_.find(bucket(c.x() + dx * r, c.y() + dy * r));
+        if (it == wall_buckets_.end()) continue;
+        for (const Vec2& p : it->second) {
+          if ((p - c).squaredNorm() <= r * r) {
+            near = true;
+            break;
           }
         }
       }
-      if (!near) continue;
-      ExpansionFailure wall;
-      wall.position = Vec3(c.x(), c.y(), z);
-      wall.label = PointLabel::kOccupied;
-      wall_tree_.failures.push_back(wall);
     }
+    if (!near) continue;
+    ExpansionFailure wall;
+    wall.position = Vec3(c.x(), c.y(), z);
+    wall.label = PointLabel::kOccupied;
+    wall_tree_.failures.push_back(wall);
   }
   return wall_tree_;
 }

@@ -59,6 +59,10 @@ struct GraphGain::Impl {
   // known_cell_weight < 1: the raster with the cells the map knows masked out, and its mask.
   detail::InsideRaster unknown_raster;
   std::vector<std::uint8_t> known_mask;
+  // What known_mask was made from: the raster's revision and the window's cells.
+  const KnownColumns* mask_source = nullptr;
+  std::uint64_t mask_revision = 0;
+  std::int64_t mask_box[4] = {0, 0, -1, -1};
   bool prepared = false;
   std::optional<Aabb> window;
   std::int64_t wx0 = -kNoLimit, wx1 = kNoLimit, wy0 = -kNoLimit, wy1 = kNoLimit;
@@ -356,16 +360,24 @@ void GraphGain::prepare(const GainContext& context) {
       throw std::invalid_argument(
           "GraphGain::prepare: known_cell_weight below 1 needs the window and its known columns");
     }
-    // One lookup per window cell: the mask marks the cells whose column the map knows.
-    const std::int64_t width = m.wx1 - m.wx0 + 1, height = m.wy1 - m.wy0 + 1;
-    m.known_mask.assign(static_cast<std::size_t>(std::max<std::int64_t>(0, width * height)), 0);
-    std::size_t idx = 0;
-    for (std::int64_t j = m.wy0; j <= m.wy1; ++j) {
-      const double y = static_cast<double>(j * m.cell + m.half) / kLatticeUnitsPerMetre;
-      for (std::int64_t k = m.wx0; k <= m.wx1; ++k, ++idx) {
-        const double x = static_cast<double>(k * m.cell + m.half) / kLatticeUnitsPerMetre;
-        m.known_mask[idx] = context.known->at(x, y) ? 1 : 0;
+    // One lookup per window cell: the mask marks the cells whose column the map knows. The
+    // rankings of one solve share the raster and the window, so the mask is made once for them.
+    const std::int64_t box[4] = {m.wx0, m.wy0, m.wx1, m.wy1};
+    if (m.mask_source != context.known || m.mask_revision != context.known->revision ||
+        !std::equal(box, box + 4, m.mask_box)) {
+      const std::int64_t width = m.wx1 - m.wx0 + 1, height = m.wy1 - m.wy0 + 1;
+      m.known_mask.assign(static_cast<std::size_t>(std::max<std::int64_t>(0, width * height)), 0);
+      std::size_t idx = 0;
+      for (std::int64_t j = m.wy0; j <= m.wy1; ++j) {
+        const double y = static_cast<double>(j * m.cell + m.half) / kLatticeUnitsPerMetre;
+        for (std::int64_t k = m.wx0; k <= m.wx1; ++k, ++idx) {
+          const double x = static_cast<double>(k * m.cell + m.half) / kLatticeUnitsPerMetre;
+          m.known_mask[idx] = context.known->at(x, y) ? 1 : 0;
+        }
       }
+      m.mask_source = context.known;
+      m.mask_revision = context.known->revision;
+      std::copy(box, box + 4, m.mask_box);
     }
     if (!m.unknown_raster.build(m.polygon, m.cell, m.wx0, m.wx1, m.wy0, m.wy1, kMaxRasterCells,
                                 &m.known_mask)) {

@@ -32,6 +32,9 @@ struct KnownColumns {
   std::int64_t i0 = 0, j0 = 0;  ///< The first column of the raster.
   std::int64_t width = 0, height = 0;
   std::vector<std::uint8_t> known;  ///< Row-major: 0 unknown, 1 free, 2 occupied.
+  /// Changes whenever the raster is read again, so that what an evaluator derives from it can
+  /// be kept while it does not (the rankings of one solve share one raster).
+  std::uint64_t revision = 0;
 
   /// Whether the column holding (x, y) is known.
   bool at(double x, double y) const {
