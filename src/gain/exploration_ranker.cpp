@@ -177,24 +177,16 @@ bool ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) 
   known_forget_revision_ = map_->forgetRevision();
   gain::readKnownColumns(*map_, robot.z(), window, &known_);
   ++known_.revision;
-  // The wall candidates for withWalls(): the occupied columns, one per cell of the hull's
-  // down-sampling grid (the hull input keeps one point per cell anyway), read once per raster.
+  // The wall candidates for withWalls(): the occupied columns' centres, listed once per raster.
   wall_columns_.clear();
   if (config_.hull_wall_radius_m > 0.0) {
     const double res = known_.resolution;
-    const double cell = hull_config_.downsample_cell;
-    wall_cells_.clear();
     std::size_t idx = 0;
     for (std::int64_t j = 0; j < known_.height; ++j) {
       for (std::int64_t i = 0; i < known_.width; ++i, ++idx) {
         if (known_.known[idx] != 2) continue;
-        const Vec2 c((static_cast<double>(known_.i0 + i) + 0.5) * res,
-                     (static_cast<double>(known_.j0 + j) + 0.5) * res);
-        const auto kx =
-            static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.x() / cell)));
-        const auto ky =
-            static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.y() / cell)));
-        if (wall_cells_.insert((kx << 32) ^ (ky & 0xffffffffu)).second) wall_columns_.push_back(c);
+        wall_columns_.emplace_back((static_cast<double>(known_.i0 + i) + 0.5) * res,
+                                   (static_cast<double>(known_.j0 + j) + 0.5) * res);
       }
     }
   }
@@ -217,7 +209,11 @@ const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree,
   for (const ExpansionFailure& f : tree.failures) {
     wall_buckets_[bucket(f.position.x(), f.position.y())].push_back(f.position.head<2>());
   }
-  wall_tree_ = tree;
+  // Of the near wall columns of one hull cell only the one the hull's down-sampling would keep
+  // joins V_ch (the smallest (x, y); hull_input.h), so the hull is the one all of them give,
+  // from fewer points.
+  const double cell = hull_config_.downsample_cell;
+  wall_best_.clear();
   for (const Vec2& c : wall_columns_) {
     bool near = false;
     for (int dx = -1; dx <= 1 && !near; ++dx) {
@@ -233,8 +229,18 @@ const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree,
       }
     }
     if (!near) continue;
+    const auto kx = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.x() / cell)));
+    const auto ky = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.y() / cell)));
+    const auto [it, inserted] = wall_best_.try_emplace((kx << 32) ^ (ky & 0xffffffffu), c);
+    if (!inserted &&
+        std::make_pair(c.x(), c.y()) < std::make_pair(it->second.x(), it->second.y())) {
+      it->second = c;
+    }
+  }
+  wall_tree_ = tree;
+  for (const auto& entry : wall_best_) {
     ExpansionFailure wall;
-    wall.position = Vec3(c.x(), c.y(), z);
+    wall.position = Vec3(entry.second.x(), entry.second.y(), z);
     wall.label = PointLabel::kOccupied;
     wall_tree_.failures.push_back(wall);
   }

@@ -5,7 +5,6 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "gg/common/exploration_tree.h"
@@ -135,8 +134,8 @@ class ExplorationRanker {
   double known_read_ms_ = 0.0;  // what the last read of known_ cost
   ExplorationTree wall_tree_;   // withWalls()' copy, reused
   std::unordered_map<std::uint64_t, std::vector<Vec2>> wall_buckets_;
-  std::vector<Vec2> wall_columns_;  // occupied columns of known_, one per hull cell
-  std::unordered_set<std::uint64_t> wall_cells_;
+  std::vector<Vec2> wall_columns_;                     // the occupied columns' centres of known_
+  std::unordered_map<std::uint64_t, Vec2> wall_best_;  // per hull cell, the wall point kept
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
   std::vector<int> predecessor_;
