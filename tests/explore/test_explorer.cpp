@@ -126,9 +126,9 @@ TEST(Explorer, RejectsAStartOutsideTheWorldAndBadLoopSettings) {
 }
 
 TEST(Explorer, NoFrontierLeftAndNoGainForAWatchdogPeriodEndsTheRun) {
-  // The railing alcove, seed 2, where Graph Gain keeps candidates once the map has no frontier
-  // left, with the watchdog firing after every 2 s of local driving, as no coverage gain counts
-  // as progress (as in the watchdog test below). With the rule on, the first global
+  // The railing alcove, seed 2, where paper-literal Graph Gain keeps candidates once the map has no
+  // frontier left, with the watchdog firing after every 2 s of local driving, as no coverage gain
+  // counts as progress (as in the watchdog test below). With the rule on, the first global
   // iteration that finds no global frontier ends the run as explored out; with it off, such
   // iterations relocate the robot to the global graph's remaining candidates and the run goes on.
   const config::ExploreFile file =
@@ -137,6 +137,12 @@ TEST(Explorer, NoFrontierLeftAndNoGainForAWatchdogPeriodEndsTheRun) {
   ExploreConfig c = file.config;
   ASSERT_EQ(c.gain.method, gain::GainMethod::kGraph);
   ASSERT_TRUE(c.loop.end_without_frontiers);  // the default
+  // The paper-literal Graph Gain, which counts explored space outside its hull and so keeps the
+  // candidates this rule is for (graphgain's default weights known cells down:
+  // docs/decisions/0010-graphgain-graph-gain.md).
+  c.gain.known_cell_weight = 1.0;
+  c.gain.beyond_window_passable = false;
+  c.gain.hull_wall_radius_m = 0.0;
   c.seed = 2;
   c.loop.progress_timeout_s = 2.0;
   c.loop.stall_min_gain = 0.5;

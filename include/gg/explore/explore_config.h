@@ -114,10 +114,16 @@ inline map::MapConfig explorationMap() {
 }
 
 /// GainConfig's defaults with DSVP's node-density bonus off (RankingConfig::density_coeff = 0;
-/// docs/decisions/0001-density-term-off.md). The library default stays DSVP's 0.1.
+/// docs/decisions/0001-density-term-off.md) and graphgain's Graph Gain: known cells worth 0.25,
+/// the window's edge passable, the map's walls within 1 m of V_ch in the hull
+/// (docs/decisions/0010-graphgain-graph-gain.md). The library defaults stay DSVP's and the
+/// paper's (0.1; 1, false, 0).
 inline gain::GainConfig explorationGain() {
   gain::GainConfig g;
   g.ranking.density_coeff = 0.0;
+  g.known_cell_weight = 0.25;
+  g.beyond_window_passable = true;
+  g.hull_wall_radius_m = 1.0;
   return g;
 }
 
