@@ -1,22 +1,15 @@
 #include "gg/config/explore_printer.h"
 
-#include <charconv>
 #include <filesystem>
 #include <vector>
 
+#include "yaml_reader.h"
 #include <yaml-cpp/yaml.h>
 
 #include "gg/planners/local_stage.h"
 
 namespace gg::config {
 namespace {
-
-// The shortest decimal that reads back as `v`, as a plain YAML scalar.
-std::string shortest(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, r.ptr);
-}
 
 // A YAML mapping filled key by key in the order the loader documents them.
 class Section {

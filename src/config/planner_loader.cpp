@@ -13,13 +13,6 @@
 namespace gg::config {
 namespace {
 
-// The shortest decimal that reads back as `v` (so a parameter string is the value itself).
-std::string shortest(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, r.ptr);
-}
-
 // planner.window_half_x / _y when given: a finite number > 0.
 std::optional<double> plannerWindowHalf(YamlMap& p, const std::string& key) {
   if (!p.has(key)) return std::nullopt;

@@ -1,5 +1,6 @@
 #include "yaml_reader.h"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 
@@ -17,6 +18,12 @@ KeyRecorder::~KeyRecorder() { g_recorder = previous_; }
 
 void KeyRecorder::note(const std::string& key) {
   if (g_recorder != nullptr) g_recorder->keys_.insert(key);
+}
+
+std::string shortest(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, r.ptr);
 }
 
 YAML::Node loadYamlFile(const std::string& path) {

@@ -86,6 +86,10 @@ class KeyRecorder {
   KeyRecorder* previous_;
 };
 
+/// The shortest decimal that reads back as `v` (std::to_chars): how graphgain writes a number
+/// into YAML or an OMPL parameter string, so that the text is the value itself.
+std::string shortest(double v);
+
 /// Loads a YAML file. @throws InputError naming the file when it is missing or malformed.
 YAML::Node loadYamlFile(const std::string& path);
 
