@@ -190,53 +190,78 @@ bool ExplorationRanker::readKnownColumns(const Vec3& robot, const Aabb& window) 
       }
     }
   }
+  // The columns by buckets of the radius, and no V_ch point seen yet: withWalls() marks the
+  // columns near each new point once, as a solve's graph only grows between its rankings.
+  for (auto& entry : wall_buckets_) entry.second.clear();
+  for (std::size_t k = 0; k < wall_columns_.size(); ++k) {
+    wall_buckets_[wallBucket(wall_columns_[k])].push_back(static_cast<std::uint32_t>(k));
+  }
+  wall_near_.assign(wall_columns_.size(), 0);
+  wall_best_.clear();
+  walls_nodes_seen_ = walls_failures_seen_ = 0;
   return true;
 }
 
-const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree, double z) {
-  // V_ch's points bucketed by x/y cells of the radius, so each wall column looks at 3 x 3 buckets.
+std::uint64_t ExplorationRanker::wallBucket(const Vec2& p) const {
   const double r = config_.hull_wall_radius_m;
-  const auto bucket = [r](double x, double y) {
-    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / r)));
-    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(y / r)));
-    return (ix << 32) ^ (iy & 0xffffffffu);
-  };
-  // Emptied, not cleared, so that the buckets' storage is reused from one ranking to the next.
-  for (auto& entry : wall_buckets_) entry.second.clear();
-  for (const TreeNode& n : tree.nodes) {
-    wall_buckets_[bucket(n.position.x(), n.position.y())].push_back(n.position.head<2>());
-  }
-  for (const ExpansionFailure& f : tree.failures) {
-    wall_buckets_[bucket(f.position.x(), f.position.y())].push_back(f.position.head<2>());
-  }
-  // Of the near wall columns of one hull cell only the one the hull's down-sampling would keep
-  // joins V_ch (the smallest (x, y); hull_input.h), so the hull is the one all of them give,
-  // from fewer points.
+  const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(p.x() / r)));
+  const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(p.y() / r)));
+  return (ix << 32) ^ (iy & 0xffffffffu);
+}
+
+void ExplorationRanker::markWallsNear(const Vec2& p) {
+  const double r = config_.hull_wall_radius_m;
   const double cell = hull_config_.downsample_cell;
-  wall_best_.clear();
-  for (const Vec2& c : wall_columns_) {
-    bool near = false;
-    for (int dx = -1; dx <= 1 && !near; ++dx) {
-      for (int dy = -1; dy <= 1 && !near; ++dy) {
-        const auto it = wall_buckets_.find(bucket(c.x() + dx * r, c.y() + dy * r));
-        if (it == wall_buckets_.end()) continue;
-        for (const Vec2& p : it->second) {
-          if ((p - c).squaredNorm() <= r * r) {
-            near = true;
-            break;
-          }
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const auto it = wall_buckets_.find(wallBucket(p + Vec2(dx * r, dy * r)));
+      if (it == wall_buckets_.end()) continue;
+      for (const std::uint32_t k : it->second) {
+        const Vec2& c = wall_columns_[k];
+        if (wall_near_[k] != 0 || (p - c).squaredNorm() > r * r) continue;
+        wall_near_[k] = 1;
+        // Of a hull cell's near wall columns only the one the hull's down-sampling would keep
+        // joins V_ch (the smallest (x, y); hull_input.h), so the hull is the one all of them
+        // give, from fewer points.
+        const auto kx =
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.x() / cell)));
+        const auto ky =
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.y() / cell)));
+        const auto [best, inserted] = wall_best_.try_emplace((kx << 32) ^ (ky & 0xffffffffu), c);
+        if (!inserted &&
+            std::make_pair(c.x(), c.y()) < std::make_pair(best->second.x(), best->second.y())) {
+          best->second = c;
         }
       }
     }
-    if (!near) continue;
-    const auto kx = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.x() / cell)));
-    const auto ky = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(c.y() / cell)));
-    const auto [it, inserted] = wall_best_.try_emplace((kx << 32) ^ (ky & 0xffffffffu), c);
-    if (!inserted &&
-        std::make_pair(c.x(), c.y()) < std::make_pair(it->second.x(), it->second.y())) {
-      it->second = c;
-    }
   }
+}
+
+const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree, double z) {
+  // The rankings of one solve see one growing graph: only the points added since the last
+  // ranking are new. A tree that shrank, or whose last point seen is not where it was, is
+  // another one (a new solve on the same map and root, as a benchmark's runs), and starts the
+  // marks again.
+  const bool same =
+      tree.nodes.size() >= walls_nodes_seen_ && tree.failures.size() >= walls_failures_seen_ &&
+      (walls_nodes_seen_ == 0 || tree.nodes[walls_nodes_seen_ - 1].position == walls_last_node_) &&
+      (walls_failures_seen_ == 0 ||
+       tree.failures[walls_failures_seen_ - 1].position == walls_last_failure_);
+  if (!same) {
+    std::fill(wall_near_.begin(), wall_near_.end(), 0);
+    wall_best_.clear();
+    walls_nodes_seen_ = walls_failures_seen_ = 0;
+  }
+  for (std::size_t k = walls_nodes_seen_; k < tree.nodes.size(); ++k) {
+    markWallsNear(tree.nodes[k].position.head<2>());
+  }
+  for (std::size_t k = walls_failures_seen_; k < tree.failures.size(); ++k) {
+    markWallsNear(tree.failures[k].position.head<2>());
+  }
+  walls_nodes_seen_ = tree.nodes.size();
+  walls_failures_seen_ = tree.failures.size();
+  if (walls_nodes_seen_ > 0) walls_last_node_ = tree.nodes.back().position;
+  if (walls_failures_seen_ > 0) walls_last_failure_ = tree.failures.back().position;
   wall_tree_ = tree;
   for (const auto& entry : wall_best_) {
     ExpansionFailure wall;

@@ -133,9 +133,14 @@ class ExplorationRanker {
   std::uint64_t known_revision_ = 0, known_forget_revision_ = 0;
   double known_read_ms_ = 0.0;  // what the last read of known_ cost
   ExplorationTree wall_tree_;   // withWalls()' copy, reused
-  std::unordered_map<std::uint64_t, std::vector<Vec2>> wall_buckets_;
-  std::vector<Vec2> wall_columns_;                     // the occupied columns' centres of known_
+  std::uint64_t wallBucket(const Vec2& p) const;
+  void markWallsNear(const Vec2& p);
+  std::vector<Vec2> wall_columns_;  // the occupied columns' centres of known_
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> wall_buckets_;  // by radius cells
+  std::vector<std::uint8_t> wall_near_;                // per wall column: near a V_ch point
   std::unordered_map<std::uint64_t, Vec2> wall_best_;  // per hull cell, the wall point kept
+  std::size_t walls_nodes_seen_ = 0, walls_failures_seen_ = 0;  // tree points already marked
+  Vec3 walls_last_node_ = Vec3::Zero(), walls_last_failure_ = Vec3::Zero();
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
   // Scratch reused across calls.
   std::vector<int> predecessor_;
