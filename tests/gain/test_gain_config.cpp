@@ -1,3 +1,4 @@
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,37 @@ TEST(GainConfigTest, ErrorsNameTheKey) {
   c = GainConfig();
   c.crossing_rule = static_cast<CrossingRule>(7);
   EXPECT_NE(error(c).find("crossing_rule"), std::string::npos);
+}
+
+TEST(GainConfigTest, TheSettingsBeyondThePaperAreCheckedAndNamed) {
+  GainConfig c;
+  EXPECT_EQ(c.known_cell_weight, 1.0);  // the paper
+  EXPECT_FALSE(c.beyond_window_passable);
+  EXPECT_EQ(c.hull_wall_radius_m, 0.0);
+  c.known_cell_weight = 1.5;
+  EXPECT_NE(error(c).find("known_cell_weight"), std::string::npos) << error(c);
+  c.known_cell_weight = std::nan("");
+  EXPECT_NE(error(c).find("known_cell_weight"), std::string::npos) << error(c);
+  c.known_cell_weight = 0.25;
+  EXPECT_EQ(error(c), "");
+  c.clip_to_window = false;  // the known cells are read over the window
+  EXPECT_NE(error(c).find("clip_to_window"), std::string::npos) << error(c);
+  c = GainConfig();
+  c.hull_wall_radius_m = -1.0;
+  EXPECT_NE(error(c).find("hull_wall_radius_m"), std::string::npos) << error(c);
+  c.hull_wall_radius_m = 1.0;
+  c.clip_to_window = false;
+  EXPECT_NE(error(c).find("clip_to_window"), std::string::npos) << error(c);
+  // Each takes part in equality, so a changed setting is a changed config.
+  GainConfig a, b;
+  b.beyond_window_passable = true;
+  EXPECT_FALSE(a == b);
+  b = GainConfig();
+  b.hull_wall_radius_m = 0.5;
+  EXPECT_FALSE(a == b);
+  b = GainConfig();
+  b.known_cell_weight = 0.5;
+  EXPECT_FALSE(a == b);
 }
 
 TEST(GainConfigTest, NamesRoundTrip) {
