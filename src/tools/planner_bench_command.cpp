@@ -11,9 +11,9 @@
 #include "gg/bench/coverage_logs.h"
 #include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
-#include "gg/explore/explore_output.h"
 #include "gg/config/explore_loader.h"
 #include "gg/config/planner_bench_loader.h"
+#include "gg/explore/explore_output.h"
 #include "gg/planners/problem_benchmark.h"
 
 namespace gg::tools {
