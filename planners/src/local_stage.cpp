@@ -59,15 +59,25 @@ std::unique_ptr<ExplorationRRG> probePlanner() {
   return std::make_unique<ExplorationRRG>(std::make_shared<ob::SpaceInformation>(space));
 }
 
+// The local stage always explores; a config asking for goal mode is a mistake, not a wish.
+void requireExplorationMode(const ExplorationRRG& probe,
+                            const std::map<std::string, std::string>& params) {
+  const auto mode = params.find("mode");
+  if (mode != params.end() && probe.getMode() != ExplorationRRG::Mode::kExploration) {
+    throw ConfigError("planner.mode: value '" + mode->second +
+                      "' not accepted (the local stage runs in exploration mode)");
+  }
+}
+
 }  // namespace
 
 std::map<std::string, std::string> effectivePlannerParams(
     const std::map<std::string, std::string>& params) {
   const std::unique_ptr<ExplorationRRG> probe = probePlanner();
-  // The local stage's planner explores (LocalStage sets the mode); a given `mode` is checked.
+  // The local stage's planner explores (LocalStage sets the mode).
   probe->setMode(ExplorationRRG::Mode::kExploration);
-  validatePlannerParams(params);
   setCheckedParams(*probe, params);
+  requireExplorationMode(*probe, params);
   std::map<std::string, std::string> out;
   probe->params().getParams(out);
   return out;
@@ -75,15 +85,9 @@ std::map<std::string, std::string> effectivePlannerParams(
 
 void validatePlannerParams(const std::map<std::string, std::string>& params) {
   if (params.empty()) return;
-  const std::unique_ptr<ExplorationRRG> owner = probePlanner();
-  ExplorationRRG& probe = *owner;
-  setCheckedParams(probe, params);
-  // The local stage always explores; a config asking for goal mode is a mistake, not a wish.
-  const auto mode = params.find("mode");
-  if (mode != params.end() && probe.getMode() != ExplorationRRG::Mode::kExploration) {
-    throw ConfigError("planner.mode: value '" + mode->second +
-                      "' not accepted (the local stage runs in exploration mode)");
-  }
+  const std::unique_ptr<ExplorationRRG> probe = probePlanner();
+  setCheckedParams(*probe, params);
+  requireExplorationMode(*probe, params);
 }
 
 LocalStage::LocalStage(const map::OccupancyMap& map,
