@@ -324,7 +324,8 @@ ExploreResult Explorer::run(const Hooks& hooks) {
   }
   s.finish(*end);
   s.map->updateInner();
-  s.result.graph_reach = graphReach();
+  // finish() brought the meter up to the final graph: no second pass over the world.
+  s.result.graph_reach = s.reach->fraction();
   s.result.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   return s.result;
 }

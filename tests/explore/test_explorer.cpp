@@ -60,6 +60,7 @@ TEST_P(ExplorerMethods, ExploresTheTwoRoomsCompletelyWithoutCollisions) {
     if (!first_95 && c.graph_reach >= 0.95) first_95 = c.t_s;
   }
   EXPECT_DOUBLE_EQ(r.coverage_samples.back().graph_reach, r.graph_reach);
+  EXPECT_DOUBLE_EQ(r.graph_reach, explorer.graphReach());  // the one-shot oracle
   EXPECT_EQ(r.reach_time_to_95_s, first_95);
   EXPECT_EQ(r.reach_time_to_99_s.has_value(), r.graph_reach >= 0.99);
   if (r.reach_time_to_99_s) {
