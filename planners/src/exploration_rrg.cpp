@@ -214,8 +214,29 @@ void ExplorationRRG::clearGraph() {
   new_nodes_ = 0;
 }
 
+const char* ExplorationRRG::toString(StopReason r) {
+  switch (r) {
+    case StopReason::kNone:
+      return "none";
+    case StopReason::kTerminated:
+      return "terminated";
+    case StopReason::kMaxNewNodes:
+      return "max_new_nodes";
+    case StopReason::kPositiveGain:
+      return "positive_gain";
+    case StopReason::kSaturated:
+      return "saturated";
+    case StopReason::kAttemptGuard:
+      return "attempt_guard";
+    case StopReason::kGoalReached:
+      return "goal_reached";
+  }
+  return "unknown";
+}
+
 void ExplorationRRG::clear() {
   Planner::clear();
+  stop_reason_ = StopReason::kNone;
   clearGraph();
   sampler_.reset();
   seeds_.clear();

@@ -123,6 +123,7 @@ void ExplorationRRG::startIteration(const ob::State* start) {
 }
 
 ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& ptc) {
+  stop_reason_ = StopReason::kNone;
   // Ensure that the problem has a start state before OMPL's checks throw on its absence.
   if (!pdef_ || pdef_->getStartStateCount() == 0) {
     OMPL_ERROR("%s: There is no start state", getName().c_str());
@@ -139,6 +140,11 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
   if (classifier_ != nullptr) memo.emplace(classifier_->checker().classifier());
   pinned_ = exploring() && classifier_ != nullptr && adapter_->planar();
   if (nodes_.empty()) {
+    // A planner without a graph takes the problem definition's start as it is now: after a solve
+    // that found its start invalid the input states would otherwise count that start as used,
+    // and a new start added in its place (clearStartStates, addStartState) was never looked at,
+    // so every later solve failed (default world, seed 1: the exploration stopped for good).
+    pis_.restart();
     const ob::State* start = pis_.nextStart();
     if (start == nullptr) {
       OMPL_ERROR(
@@ -159,22 +165,35 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
   bool positive_gain = false;
   int goal_node = -1;
   unsigned long attempts = 0, since_new_node = 0;
+  stop_reason_ = StopReason::kTerminated;  // unless a rule below ends the growth first
   while (!ptc) {
     ++iterations_;
     ++attempts;
     if (exploring()) {
-      if (new_nodes_ >= max_new_nodes_) break;
+      if (new_nodes_ >= max_new_nodes_) {
+        stop_reason_ = StopReason::kMaxNewNodes;
+        break;
+      }
       // DSVP stops early once enough nodes exist and one of them has positive gain; re-checked
       // whenever the graph has grown since the last check (one ranking per new node at most).
       if (new_nodes_ >= min_new_nodes_with_gain_ && scored_nodes_ != nodes_.size()) {
         rank();
         positive_gain = std::any_of(scores_.begin(), scores_.end(), [](double s) { return s > 0; });
-        if (positive_gain) break;
+        if (positive_gain) {
+          stop_reason_ = StopReason::kPositiveGain;
+          break;
+        }
       }
       // A saturated graph: the window holds no room for another node.
-      if (since_new_node >= saturation_attempts_) break;
+      if (since_new_node >= saturation_attempts_) {
+        stop_reason_ = StopReason::kSaturated;
+        break;
+      }
       // DSVP's guard against a tree that cannot grow any more.
-      if (attempts > kDsvpAttemptGuardFactor * (nodes_.size() + 1)) break;
+      if (attempts > kDsvpAttemptGuardFactor * (nodes_.size() + 1)) {
+        stop_reason_ = StopReason::kAttemptGuard;
+        break;
+      }
     }
     if (!exploring() && sampleable != nullptr && rng().uniform01() < goal_bias_ &&
         sampleable->canSample()) {
@@ -189,6 +208,7 @@ ob::PlannerStatus ExplorationRRG::solve(const ob::PlannerTerminationCondition& p
     since_new_node = 0;
     if (!exploring() && goal->isSatisfied(nodes_.back()->state)) {
       goal_node = nodes_.back()->index;
+      stop_reason_ = StopReason::kGoalReached;
       break;
     }
   }

@@ -14,6 +14,23 @@ namespace gg::tools {
 
 namespace ob = ompl::base;
 
+namespace {
+
+// OMPL's status says what was found; a graph that stopped growing on one of the planner's own
+// rules with no node to lead to is TIMEOUT to OMPL, which misreads DSVP's attempt guard on a
+// graph that cannot grow (1 state after 1.6 ms) as a time-out. The rule is then the status.
+std::string statusText(const ob::PlannerStatus& status, const planners::ExplorationRRG& planner) {
+  using Stop = planners::ExplorationRRG::StopReason;
+  const Stop stop = planner.getStopReason();
+  const std::string rule = planners::ExplorationRRG::toString(stop);
+  if (status == ob::PlannerStatus::TIMEOUT && stop != Stop::kTerminated && stop != Stop::kNone) {
+    return rule + " (the graph stopped growing; OMPL status " + status.asString() + ")";
+  }
+  return status.asString() + " (stopped: " + rule + ")";
+}
+
+}  // namespace
+
 Command addPlanCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "plan",
@@ -84,7 +101,8 @@ Command addPlanCommand(CLI::App& app) {
     std::printf("world:            %s, start (%.2f, %.2f, %.2f), %d scans, floor policy %s\n",
                 truth.name().c_str(), sensor.x(), sensor.y(), sensor.z(), o->scans,
                 o->floor.c_str());
-    std::printf("planner:          %s, %zu graph states, %zu edges\n", status.asString().c_str(),
+    const std::string status_text = statusText(status, planner);
+    std::printf("planner:          %s, %zu graph states, %zu edges\n", status_text.c_str(),
                 tree.nodes.size(), tree.edges.size());
     std::printf("failures:         %zu occupied, %zu unknown, %zu beyond window\n", labels[1],
                 labels[2], labels[3]);
@@ -104,8 +122,8 @@ Command addPlanCommand(CLI::App& app) {
     if (!found) {
       std::fprintf(stderr,
                    "graphgain plan: nothing to plan: no viewpoint with a positive score among %zu "
-                   "graph states (%s)\n",
-                   tree.nodes.size(), status.asString().c_str());
+                   "graph states: %s\n",
+                   tree.nodes.size(), status_text.c_str());
       return kExitNothingToPlan;
     }
     return 0;

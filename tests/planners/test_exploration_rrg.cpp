@@ -234,8 +234,39 @@ TEST_F(ExplorationTest, ASeedWhereANodeStandsIsNotInsertedAgain) {
   EXPECT_TRUE(tree.nodes[1].position.isApprox(Vec3(-1.5, -2.0, 0.75), 1e-9));
 }
 
+TEST_F(ExplorationTest, TheStopReasonNamesTheRuleThatEndedTheGrowth) {
+  auto planner = makePlanner(15.0, Vec3(0.0, 0.0, 0.75));
+  EXPECT_EQ(planner->getStopReason(), ExplorationRRG::StopReason::kNone);
+  planner->solve(ob::plannerAlwaysTerminatingCondition());
+  EXPECT_EQ(planner->getStopReason(), ExplorationRRG::StopReason::kTerminated);
+  planner->clear();
+  EXPECT_EQ(planner->getStopReason(), ExplorationRRG::StopReason::kNone);
+  // The small room fills up long before 10 s: the window holds no room for another node.
+  planner->solve(10.0);
+  EXPECT_EQ(planner->getStopReason(), ExplorationRRG::StopReason::kSaturated)
+      << ExplorationRRG::toString(planner->getStopReason());
+  EXPECT_STREQ(ExplorationRRG::toString(ExplorationRRG::StopReason::kAttemptGuard),
+               "attempt_guard");
+}
+
 TEST_F(ExplorationTest, StartInCollisionIsInvalidStart) {
   auto planner = makePlanner(15.0, Vec3(2.9, 0.0, 0.75));
+  EXPECT_EQ(planner->solve(0.5), ob::PlannerStatus::INVALID_START);
+  // The exploration loop's next plan replaces the start in the same problem definition; the
+  // planner, which has no graph, takes the new one (it used to count the start as used and fail
+  // every later solve).
+  pdef_->clearStartStates();
+  ob::ScopedState<> s(si_->getStateSpace());
+  s = std::vector<double>{0.0, 0.0, 0.75};
+  pdef_->addStartState(s);
+  EXPECT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_FALSE(planner->getExplorationTree().nodes.empty());
+  // The same invalid start again is refused again.
+  pdef_->clearStartStates();
+  planner->clear();
+  s = std::vector<double>{2.9, 0.0, 0.75};
+  pdef_->addStartState(s);
+  EXPECT_EQ(planner->solve(0.5), ob::PlannerStatus::INVALID_START);
   EXPECT_EQ(planner->solve(0.5), ob::PlannerStatus::INVALID_START);
 }
 

@@ -126,6 +126,21 @@ class ExplorationRRG : public ompl::base::Planner {
     kExploration  ///< DSVP's bounded local graph; the ranker picks the viewpoint.
   };
 
+  /// Why the last solve() stopped growing its graph. OMPL's status says what was found (no
+  /// node to lead to is TIMEOUT); this says which rule ended the growth, so that a tool does not
+  /// report DSVP's attempt guard on a graph that cannot grow as a time-out.
+  enum class StopReason {
+    kNone,          ///< No solve() yet, or it returned before growing (invalid start).
+    kTerminated,    ///< The termination condition fired (time limit, or a caller's stop).
+    kMaxNewNodes,   ///< max_new_nodes new nodes were added.
+    kPositiveGain,  ///< min_new_nodes_with_gain new nodes and one with a positive score.
+    kSaturated,     ///< saturation_attempts attempts in a row added no node.
+    kAttemptGuard,  ///< DSVP's guard: more attempts than kDsvpAttemptGuardFactor x nodes.
+    kGoalReached    ///< Goal mode: a node satisfies the goal.
+  };
+  /// Snake-case name ("attempt_guard", ...).
+  static const char* toString(StopReason r);
+
   explicit ExplorationRRG(const ompl::base::SpaceInformationPtr& si);
   ~ExplorationRRG() override;
 
@@ -187,6 +202,8 @@ class ExplorationRRG : public ompl::base::Planner {
   const std::vector<double>& getNodeScores() const { return scores_; }
   /// Extension attempts of the last solve() that failed (before merging records per cell).
   unsigned long getFailedAttempts() const { return failed_attempts_; }
+  /// The rule that ended the last solve()'s growth.
+  StopReason getStopReason() const { return stop_reason_; }
 
   /// @name Parameters (declared with declareParam; names are the YAML keys)
   /// Setters throw ompl::Exception on a non-finite or out-of-range value.
@@ -321,6 +338,7 @@ class ExplorationRRG : public ompl::base::Planner {
   std::atomic<unsigned long> node_count_{0};
   unsigned long failed_attempts_ = 0;
   unsigned long new_nodes_ = 0;
+  StopReason stop_reason_ = StopReason::kNone;
 };
 
 /// Allocator for Benchmark::addPlannerAllocator and SimpleSetup::setPlannerAllocator.
