@@ -18,7 +18,8 @@ function(gg_add_test name)
 endfunction()
 
 gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classifier.cpp
-            map/test_terrain_evidence.cpp DEPS gg::map gg::config gg::sensor)
+            map/test_terrain_evidence.cpp map/test_exact_footprint.cpp
+            DEPS gg::map gg::config gg::sensor)
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
                                  world/test_railing_alcove.cpp
             DEPS gg::world gg::config gg::sensor gg_octomap)
@@ -72,7 +73,7 @@ if(GG_BUILD_TOOLS)
   endforeach()
   # Exit codes: 2 bad input (with the precise reason), 3 nothing to plan.
   add_test(NAME cli_plan_exits_3_without_viewpoint
-           COMMAND sh -c "\"$<TARGET_FILE:graphgain>\" plan --config \"${PROJECT_SOURCE_DIR}/configs/worlds/unit/box_room.yaml\" --floor frontier --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit3\"; test $? -eq 3")
+           COMMAND sh -c "\"$<TARGET_FILE:graphgain>\" plan --config \"${PROJECT_SOURCE_DIR}/configs/worlds/unit/box_room.yaml\" --floor frontier --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit3\" >\"${CMAKE_CURRENT_BINARY_DIR}/cli/exit3.log\" 2>&1; test $? -eq 3 && grep -q '^planner: *attempt_guard (the graph stopped growing; OMPL status Timeout)' \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit3.log\"")
   add_test(NAME cli_world_exits_2_on_start_in_wall
            COMMAND sh -c "\"$<TARGET_FILE:graphgain>\" world --config \"${CMAKE_CURRENT_SOURCE_DIR}/data/bad_world_start_in_wall.yaml\" --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit2\" 2>&1 | grep -q 'inside an obstacle' && { \"$<TARGET_FILE:graphgain>\" world --config \"${CMAKE_CURRENT_SOURCE_DIR}/data/bad_world_start_in_wall.yaml\" --out \"${CMAKE_CURRENT_BINARY_DIR}/cli/exit2\" >/dev/null 2>&1; test $? -eq 2; }")
   set_tests_properties(cli_plan_exits_3_without_viewpoint cli_world_exits_2_on_start_in_wall
@@ -82,6 +83,11 @@ if(GG_BUILD_TOOLS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explore_cli.sh $<TARGET_FILE:graphgain>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/explore)
   set_tests_properties(cli_explore PROPERTIES LABELS cli TIMEOUT 600)
+  # The office world's 0.9 m doors at the shipped settings, both gains explored out.
+  add_test(NAME cli_explore_office
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_office_cli.sh $<TARGET_FILE:graphgain>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/office)
+  set_tests_properties(cli_explore_office PROPERTIES LABELS cli TIMEOUT 900)
   # graphgain bench: a tiny campaign through ompl_benchmark_statistics, schema, shards, report.
   add_test(NAME cli_bench
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench_cli.sh $<TARGET_FILE:graphgain>

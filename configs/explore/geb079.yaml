@@ -17,5 +17,7 @@ map:
   keep_occupied: true
   # No terrain evidence: docs/decisions/0003-no-terrain-evidence-on-geb079.md
   terrain_resolution: 0.0
+  # so the voxels check the whole footprint (docs/decisions/0011-exact-footprint.md)
+  exact_footprint: false
 loop:
   max_sim_time_s: 3600.0

@@ -30,6 +30,8 @@ map:                # DSVP's indoor OctoMap
   keep_occupied: true
   # Terrain evidence: docs/decisions/0008-terrain-evidence-in-built-in-worlds.md
   terrain_resolution: 0.1
+  # Exact footprint: docs/decisions/0011-exact-footprint.md
+  exact_footprint: true
   drop_clearance: 0.3
 planner:            # ExplorationRRG (declareParam names); the window follows gain
   min_extension: 0.8

@@ -60,6 +60,7 @@ void readMap(YamlMap& m, map::MapConfig& c) {
   c.keep_occupied = m.boolean("keep_occupied", c.keep_occupied);
   c.terrain_resolution = m.number("terrain_resolution", c.terrain_resolution);
   c.drop_clearance = m.number("drop_clearance", c.drop_clearance);
+  c.exact_footprint = m.boolean("exact_footprint", c.exact_footprint);
 }
 
 void readLoop(YamlMap& m, explore::LoopConfig& l) {

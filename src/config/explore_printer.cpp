@@ -82,7 +82,8 @@ Section mapSection(const map::MapConfig& c) {
       .real("max_range", c.max_range)
       .flag("keep_occupied", c.keep_occupied)
       .real("terrain_resolution", c.terrain_resolution)
-      .real("drop_clearance", c.drop_clearance);
+      .real("drop_clearance", c.drop_clearance)
+      .flag("exact_footprint", c.exact_footprint);
   return s;
 }
 

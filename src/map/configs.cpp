@@ -18,6 +18,8 @@ void MapConfig::validate() const {
   c.positive("max_range", max_range);
   c.nonNegative("terrain_resolution", terrain_resolution);
   c.nonNegative("drop_clearance", drop_clearance);
+  c.require(!exact_footprint || terrain_resolution > 0.0,
+            "exact_footprint needs terrain_resolution > 0 (the evidence checks the rim)");
   c.require(prob_hit > 0.5 && prob_miss < 0.5, "prob_hit must be > 0.5 and prob_miss < 0.5");
   c.require(clamp_min < occupancy_threshold && occupancy_threshold < clamp_max,
             "clamp_min < occupancy_threshold < clamp_max must hold");
@@ -29,7 +31,7 @@ bool MapConfig::operator==(const MapConfig& o) const {
          clamp_min == o.clamp_min && clamp_max == o.clamp_max &&
          occupancy_threshold == o.occupancy_threshold && max_range == o.max_range &&
          keep_occupied == o.keep_occupied && terrain_resolution == o.terrain_resolution &&
-         drop_clearance == o.drop_clearance;
+         drop_clearance == o.drop_clearance && exact_footprint == o.exact_footprint;
 }
 
 double RobotConfig::footprintRadius() const {

@@ -49,6 +49,20 @@ EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, doubl
 bool evidenceBodyHit(const TerrainEvidence& evidence, double x, double y, const RobotConfig& robot,
                      double ground, double voxel);
 
+/// The footprint's exact floor of evidenceVerdict for the robot standing at (x, y) (map frame) on
+/// the quantised ground `ground`, or `ground` where the returns do not show it.
+double evidenceFloor(const TerrainEvidence& evidence, double x, double y, const RobotConfig& robot,
+                     double ground, double voxel);
+
+/// The exact footprint's rim rule for one occupied map column (its square [lo, hi], map frame):
+/// true when every cell of the evidence inside the square that the footprint disc of `radius`
+/// around (x, y) overlaps (touching is no overlap) was passed over by a ray below `top` (the
+/// body's top), which no wall or box standing there allows. A cell without evidence was not.
+/// Where it is false, the voxel's obstacle may lie in the footprint: a door jamb's corner that no
+/// ray reached (the LiDAR sees nothing within 0.56 m below 0.6 m) holds no return to show it.
+bool columnSeenThrough(const TerrainEvidence& evidence, const Vec2& lo, const Vec2& hi, double x,
+                       double y, double radius, double top);
+
 /// False when evidenceBodyHit is false for every position on the segment [a, b] (map frame)
 /// whose quantised ground lies in [ground_min, ground_max]: one pass over the cells along a
 /// motion instead of one per sample (true means some sample may hit; check each).

@@ -12,6 +12,7 @@
 #include "motion_memory.h"
 
 #include "gg/common/config_checks.h"
+#include "gg/map/robot_footprint.h"
 
 namespace gg::map {
 namespace {
@@ -30,7 +31,8 @@ bool Window::contains(double x, double y) const {
 StateClassifier::StateClassifier(const OccupancyMap& map, const RobotConfig& robot)
     : map_(map),
       robot_(robot),
-      collision_(map.octree(), robot, map.config().occupancy_threshold),
+      collision_(map.octree(), voxelCore(robot, map.config()), map.config().occupancy_threshold),
+      voxel_radius_(voxelCore(robot, map.config()).footprintRadius()),
       motion_step_(0.5 * map.resolution()),
       tolerance_(0.5 * map.resolution()),
       id_(nextClassifierId()) {}
@@ -98,7 +100,10 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
   // the clearance of the footprint, which a voxel straddling the rim hides, or, where the voxels
   // show columns of different heights, a spread beyond the step limit that the half-voxel
   // tolerance lets through (a 0.4 m platform on a floor at 0.17 m is a 0.3 m voxel step).
-  const bool uneven = t.spread > 1e-9 || std::abs(t.ground_z - ref) > 1e-9;
+  // With the exact footprint the voxels see only its core, so the rim's heights are the
+  // evidence's alone: the spread rule always runs.
+  const bool uneven =
+      map_.config().exact_footprint || t.spread > 1e-9 || std::abs(t.ground_z - ref) > 1e-9;
   const detail::EvidenceVerdict v = detail::evidenceVerdict(
       *evidence, x, y, robot_, map_.config().drop_clearance, t.ground_z, map_.resolution(), uneven);
   if (v.reason != StateReason::kNone) {
@@ -117,7 +122,7 @@ StateClassifier::Terrain StateClassifier::voxelTerrain(double x, double y, doubl
   bool drop = false;
   double lo = 1e300, hi = -1e300;
   detail::forEachFootprintColumn(
-      tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
+      tree, x, y, voxel_radius_, [&](octomap::key_type kx, octomap::key_type ky) {
         if (drop) return;
         ++columns;
         bool saw_unknown = false;
@@ -167,12 +172,41 @@ bool StateClassifier::bodyNearOccupied(double x, double y, double ground_z) cons
   const octomap::key_type kz1 = tree.coordToKey(z0 + robot_.body_height);
   bool near = false;
   detail::forEachFootprintColumn(
-      tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
+      tree, x, y, voxel_radius_, [&](octomap::key_type kx, octomap::key_type ky) {
         for (octomap::key_type kz = kz0; !near && kz <= kz1; ++kz) {
           near = cell(octomap::OcTreeKey(kx, ky, kz)) == CellState::kOccupied;
         }
       });
   return near;
+}
+
+bool StateClassifier::rimUnproven(double x, double y, double ground_z) const {
+  const TerrainEvidence* evidence = map_.terrain();
+  if (!map_.config().exact_footprint || evidence == nullptr) return false;
+  const octomap::OcTree& tree = *map_.octree();
+  const double half = 0.5 * map_.resolution();
+  const double r = robot_.footprintRadius();
+  const octomap::key_type kz0 = tree.coordToKey(ground_z + robot_.ground_clearance);
+  const octomap::key_type kz1 =
+      tree.coordToKey(ground_z + robot_.ground_clearance + robot_.body_height);
+  double top = std::numeric_limits<double>::quiet_NaN();  // found on the first occupied column
+  bool unproven = false;
+  detail::forEachFootprintColumn(tree, x, y, r, [&](octomap::key_type kx, octomap::key_type ky) {
+    if (unproven) return;
+    bool occupied = false;
+    for (octomap::key_type kz = kz0; !occupied && kz <= kz1; ++kz) {
+      occupied = cell(octomap::OcTreeKey(kx, ky, kz)) == CellState::kOccupied;
+    }
+    if (!occupied) return;
+    if (std::isnan(top)) {
+      top = detail::evidenceFloor(*evidence, x, y, robot_, ground_z, map_.resolution()) +
+            robot_.ground_clearance + robot_.body_height;
+    }
+    const double cx = tree.keyToCoord(kx), cy = tree.keyToCoord(ky);
+    unproven = !detail::columnSeenThrough(*evidence, Vec2(cx - half, cy - half),
+                                          Vec2(cx + half, cy + half), x, y, r, top);
+  });
+  return unproven;
 }
 
 bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
@@ -181,7 +215,7 @@ bool StateClassifier::slabObserved(double x, double y, double sensor_z) const {
   const octomap::key_type kz1 = tree.coordToKey(sensor_z + robot_.observed_half_height);
   bool observed = true;
   detail::forEachFootprintColumn(
-      tree, x, y, robot_.footprintRadius(), [&](octomap::key_type kx, octomap::key_type ky) {
+      tree, x, y, voxel_radius_, [&](octomap::key_type kx, octomap::key_type ky) {
         for (octomap::key_type kz = kz0; observed && kz <= kz1; ++kz) {
           observed = cell(octomap::OcTreeKey(kx, ky, kz)) != CellState::kUnknown;
         }
@@ -232,7 +266,8 @@ StateResult StateClassifier::classifyState(double x, double y, double ref_ground
   if ((bodyNearOccupied(lx, ly, terrain.ground_z) &&
        collision_.collides(Vec3(lx, ly, body_z), yaw)) ||
       (evidence_body && evidence != nullptr &&
-       detail::evidenceBodyHit(*evidence, lx, ly, robot_, terrain.ground_z, map_.resolution()))) {
+       detail::evidenceBodyHit(*evidence, lx, ly, robot_, terrain.ground_z, map_.resolution())) ||
+      rimUnproven(lx, ly, terrain.ground_z)) {
     out.state = StateClass::kOccupied;
     out.reason = StateReason::kBodyCollision;
     out.body_center = Vec3(x, y, body_z + o.z());

@@ -241,6 +241,19 @@ float TerrainEvidence::lowestPass(const Vec2& lo, const Vec2& hi) const {
   return out;
 }
 
+void TerrainEvidence::insertPass(std::int64_t ix, std::int64_t iy, double z, double sensor_z,
+                                 std::vector<Index>& changed) {
+  if (!std::isfinite(z) || !std::isfinite(sensor_z)) return;
+  const std::int64_t tx = tileOf(ix), ty = tileOf(iy);
+  Tile& t = tile(tx, ty, sensor_z);
+  Cell& c = t.cells[static_cast<std::size_t>((ix - tx * kTile) * kTile + (iy - ty * kTile))];
+  const float zf = static_cast<float>(z);
+  if (!(zf < c.pass_min)) return;
+  c.pass_min = zf;
+  t.pass_min = std::min(t.pass_min, zf);
+  changed.push_back({ix, iy});
+}
+
 void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
                                 double change_tolerance, std::vector<Index>& changed) {
   if (!origin.allFinite() || !end.allFinite() || end.z() >= origin.z()) return;
@@ -248,9 +261,16 @@ void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
   // linearly with the parameter t, so its lowest point over a cell is where it leaves the cell.
   // The walk keeps its tile and the cell's place in it, so a step is a few additions (this runs
   // for every cell under every descending ray of every scan).
-  std::int64_t ix = index(origin.x()), iy = index(origin.y());
-  const std::int64_t ex = index(end.x()), ey = index(end.y());
   const Vec3 d = end - origin;
+  std::int64_t ix = index(origin.x()), iy = index(origin.y());
+  // A return lies on the surface the ray met, and the matter lies beyond it along the ray: a hit
+  // on a cell face (every face of a voxelised world) belongs to the cell behind the face, not to
+  // the free cell in front of it that float rounding may pick. A millionth of a cell decides it.
+  const double run = d.head<2>().norm();
+  const Vec2 end_cell = hit && run > 0.0
+                            ? Vec2(end.head<2>() + d.head<2>() * (1e-6 * resolution_ / run))
+                            : Vec2(end.head<2>());
+  const std::int64_t ex = index(end_cell.x()), ey = index(end_cell.y());
   const auto setup = [&](double o, double dv, std::int64_t i, int& step, double& t_max,
                          double& t_delta) {
     if (dv > 0.0) {

@@ -71,6 +71,27 @@ TEST_P(ExplorerMethods, ExploresTheTwoRoomsCompletelyWithoutCollisions) {
 INSTANTIATE_TEST_SUITE_P(BothGains, ExplorerMethods,
                          ::testing::Values(gain::GainMethod::kGraph, gain::GainMethod::kUnknown));
 
+// Issue #22: a start room whose only exit is a standard 0.9 m door in its corner, at the shipped
+// exploration settings (ExploreConfig's defaults: the 0.3 m map with the exact footprint). The
+// voxels alone close the door to the 0.6 m body, and the robot never leaves the start room.
+TEST_P(ExplorerMethods, LeavesAStartRoomThroughAStandardDoorInItsCorner) {
+  const world::GroundTruth truth =
+      config::loadWorld(std::string(GG_CONFIGS_DIR) + "/worlds/unit/corner_door.yaml");
+  ExploreConfig c;
+  c.gain.method = GetParam();
+  ASSERT_TRUE(c.map.exact_footprint);  // the default
+  ASSERT_DOUBLE_EQ(c.map.resolution, 0.3);
+  const ExploreResult r = Explorer(truth, c).run();
+  EXPECT_EQ(r.termination, Termination::kNoCandidates);
+  EXPECT_GE(r.coverage.observedFraction(), 0.99);
+  EXPECT_GE(r.graph_reach, 0.99);
+  EXPECT_TRUE(r.collisions.empty());
+  c.map.exact_footprint = false;
+  const ExploreResult voxels = Explorer(truth, c).run();
+  EXPECT_LT(voxels.coverage.observedFraction(), 0.5);
+  EXPECT_LT(voxels.graph_reach, 0.5);
+}
+
 TEST(Explorer, SameConfigAndSeedGiveTheSameRun) {
   const Loaded l = load(gain::GainMethod::kGraph);
   ExploreResult r[2];
@@ -179,7 +200,8 @@ namespace {
 // Every shipped exploration config loads under the strict reader and validates.
 TEST(ExploreConfigs, EveryShippedConfigLoads) {
   const std::string dir = std::string(GG_CONFIGS_DIR) + "/explore/";
-  for (const char* name : {"railing_room", "railing_alcove", "indoor_corridors", "geb079"}) {
+  for (const char* name :
+       {"railing_room", "railing_alcove", "railing_hall", "indoor_corridors", "office", "geb079"}) {
     SCOPED_TRACE(name);
     const config::ExploreFile f = config::loadExploreFile(dir + name + ".yaml");
     EXPECT_FALSE(f.world.empty());

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "map/approach.h"
 #include <gtest/gtest.h>
 
 #include "gg/common/cell_state.h"
@@ -52,45 +53,6 @@ TEST(TerrainEvidenceTest, ARayLeavesItsExitHeightOverEachCellAndItsReturnInTheLa
   EXPECT_NEAR(e.lowestPass(Vec2(0.0, 0.0), Vec2(1.0, 0.5)), 0.05, 1e-6);
   EXPECT_TRUE(std::isinf(e.lowestPass(Vec2(50.0, 50.0), Vec2(51.0, 51.0))));
 }
-
-// The robot drives towards x = 5.0 on a floor at 0.17 m, scanning every 0.1 m, in one of the unit
-// worlds with something at x = 5.0 (a pit's rim, a platform's edge).
-struct Approach {
-  explicit Approach(const std::string& world)
-      : truth(config::loadWorld(std::string(GG_CONFIGS_DIR) + "/worlds/unit/" + world)) {}
-  world::GroundTruth truth;
-  RobotConfig robot = [] {
-    RobotConfig r;
-    r.unobserved_floor = RobotConfig::UnobservedFloor::kAssumeLevel;
-    return r;
-  }();
-
-  // Scans every 0.1 m from (1.0, y) to (x_end, y) on the floor at 0.17 m.
-  OccupancyMap drive(double terrain_resolution, double y = 0.3, double x_end = 4.0) const {
-    return driveAlong(terrain_resolution, {Vec2(1.0, y), Vec2(x_end, y)});
-  }
-  // Scans every 0.1 m along the polyline `path` on the floor at 0.17 m.
-  OccupancyMap driveAlong(double terrain_resolution, const std::vector<Vec2>& path) const {
-    MapConfig config;
-    config.keep_occupied = true;
-    config.terrain_resolution = terrain_resolution;
-    OccupancyMap map(config);
-    const sensor::SimulatedLidar lidar(truth.grid(), sensor::LidarConfig());
-    sensor::Scan scan;
-    for (std::size_t leg = 0; leg + 1 < path.size(); ++leg) {
-      const Vec2 d = path[leg + 1] - path[leg];
-      const int steps = static_cast<int>(std::round(d.norm() / 0.1));
-      for (int i = leg == 0 ? 0 : 1; i <= steps; ++i) {
-        const Vec2 p = path[leg] + d * (static_cast<double>(i) / steps);
-        const Vec3 sensor = standingSensorPosition(map, robot, p.x(), p.y(), 0.17);
-        lidar.scan(sensor, 0.0, scan);
-        map.insertScan(scan.points, scan.origin);
-        insertRobotFootprint(map, robot, sensor);
-      }
-    }
-    return map;
-  }
-};
 
 TEST(DropEvidenceTest, TheRaysFindThePitRimThatTheVoxelsHide) {
   const Approach world("odd_floor_pit.yaml");

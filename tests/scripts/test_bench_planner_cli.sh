@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 planners="ExplorationRRG_GraphGain ExplorationRRG_UnknownGain RRT RRTConnect PRM"
 
 # 1. An exploration saves its planning problems (map.bt + problem.yaml per iteration).
-"$gg" explore --config "$data/explore_two_rooms_run.yaml" --save-snapshots 0,2 --no-pictures \
+"$gg" explore --config "$data/explore_two_rooms_run.yaml" --save-snapshots 0,1 --no-pictures \
   --max-sim-time 20 --out "$out/explore" >"$out/explore.log" 2>&1 \
   || fail "explore exited $?: $(cat "$out/explore.log")"
 n=$(ls -d "$out"/explore/problems/*/ 2>/dev/null | wc -l)
@@ -24,11 +24,11 @@ for f in "$out"/explore/problems/*/problem.yaml; do
   grep -q '^viewpoint: \[' "$f" || fail "$f has no viewpoint"
   grep -q '^seeds:' "$f" || fail "$f has no seeds"
 done
-# Iteration 2 starts from the graph of iteration 0: seeds and carried V_ch are saved.
-p2="$out/explore/problems/explore_two_rooms_graph_s1_it00002/problem.yaml"
-[ -s "$p2" ] || fail "no problem of iteration 2"
-[ "$(grep -c '^  - \[' "$p2")" -gt 10 ] || fail "iteration 2 saved no seeds"
-grep -q 'label: ' "$p2" || fail "iteration 2 saved no carried V_ch"
+# Iteration 1 starts from the graph of iteration 0: seeds and carried V_ch are saved.
+p2="$out/explore/problems/explore_two_rooms_graph_s1_it00001/problem.yaml"
+[ -s "$p2" ] || fail "no problem of iteration 1"
+[ "$(grep -c '^  - \[' "$p2")" -gt 10 ] || fail "iteration 1 saved no seeds"
+grep -q 'label: ' "$p2" || fail "iteration 1 saved no carried V_ch"
 
 # 2. The benchmark: 2 problems x 5 planners x 2 runs into runtime.db.
 "$gg" bench planner --config "$data/planner_bench_smoke.yaml" --problems "$out/explore/problems" \

@@ -104,12 +104,15 @@ inline map::RobotConfig assumeLevelRobot() {
   return r;
 }
 
-/// MapConfig's defaults with MapConfig::keep_occupied and 0.1 m terrain evidence
-/// (MapConfig::terrain_resolution), which finds the drops at a pit's rim that the voxels hide.
+/// MapConfig's defaults with MapConfig::keep_occupied, 0.1 m terrain evidence
+/// (MapConfig::terrain_resolution), which finds the drops at a pit's rim that the voxels hide,
+/// and the exact footprint (MapConfig::exact_footprint), which passes 0.9 m doors at 0.3 m voxels
+/// (docs/decisions/0011-exact-footprint.md).
 inline map::MapConfig explorationMap() {
   map::MapConfig m;
   m.keep_occupied = true;
   m.terrain_resolution = 0.1;
+  m.exact_footprint = true;
   return m;
 }
 

@@ -28,6 +28,14 @@ struct MapConfig {
   /// the state a drop. The rays that prove a drop begin to pass below the floor some way beyond
   /// the rim (where the first ray over the rim falls below it), so the robot keeps this far off.
   double drop_clearance = 0.3;
+  /// With terrain evidence: the voxel rules (ground search, FCL body collision, the robot's own
+  /// footprint knowledge) check only the footprint's core, its radius less half a voxel, and the
+  /// terrain evidence alone checks the rim at its finer cells (returns in the body's heights,
+  /// drops, the exact height spread). A 0.3 m voxel that holds 0.1 m of door jamb blocks the
+  /// whole voxel, so a 0.9 m door leaves 0.6 m of free voxels for a 0.6 m body; the returns
+  /// leave it 0.7 m or more. DSVP checks its robot against points for the same reason. Needs
+  /// terrain_resolution > 0; false (the default) checks the whole footprint against the voxels.
+  bool exact_footprint = false;
 
   /// Throws gg::ConfigError naming every invalid field.
   void validate() const;

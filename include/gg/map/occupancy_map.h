@@ -112,6 +112,15 @@ class OccupancyMap {
   /// `update_inner` as for insertScan().
   void setCells(const std::vector<Vec3>& points, CellState state, bool update_inner = true);
 
+  /// Records in the terrain evidence that the body of a robot standing on ground `ground_z`
+  /// (world) is free over every evidence cell whose square the disc of `radius` around `xy`
+  /// (world) overlaps (touching is no overlap): a pass at ground_z + `height` over each, as a
+  /// ray there would leave. The ground truth refuses a pose whose body overlaps a solid cell of
+  /// the same grid, so a pose the robot stands on proves those cells free. Used by
+  /// insertRobotFootprint with MapConfig::exact_footprint; a no-op without terrain evidence.
+  void insertFootprintPass(const Vec2& xy, double radius, double ground_z, double height,
+                           double sensor_z);
+
   /// State of the voxel containing p; points outside the addressable octree are unknown.
   CellState cellState(const Vec3& p) const;
   /// State of the voxel with the given key.

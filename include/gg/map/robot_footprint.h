@@ -2,6 +2,7 @@
 #define GG_MAP_ROBOT_FOOTPRINT_H_
 
 #include "gg/common/types.h"
+#include "gg/map/map_config.h"
 #include "gg/map/occupancy_map.h"
 #include "gg/map/robot_config.h"
 
@@ -14,13 +15,23 @@ namespace gg::map {
 Vec3 standingSensorPosition(const OccupancyMap& map, const RobotConfig& robot, double x, double y,
                             double surface_z);
 
+/// The robot that the voxel rules of StateClassifier and insertRobotFootprint check: `robot`
+/// itself, or with MapConfig::exact_footprint its core, whose footprint is at least half a voxel
+/// smaller on every side (cylinder: radius less half a voxel; box: length and width less a
+/// voxel), kept at a hundredth of the original or more. The terrain evidence checks the rest.
+RobotConfig voxelCore(const RobotConfig& robot, const MapConfig& map);
+
 /// Writes what a robot standing with its sensor at `sensor_position` knows without its LiDAR:
 /// the floor voxels under its footprint are occupied (its wheels stand on them) and the voxels from
 /// the ground up to the top of the observed slab are free (its body is there). The ground is the
 /// quantised ground of the sensor position's height minus sensor_height (so a true-floor height
 /// and a quantised one give the same cells); the cells touched are exactly those the classifier
 /// examines for this pose (squares meeting the footprint disc, the same key arithmetic), so the
-/// robot's own state classifies as free on flat ground at any floor height. The exploration loop
+/// robot's own state classifies as free on flat ground at any floor height. With
+/// MapConfig::exact_footprint those are the columns of the footprint's core (voxelCore): a robot
+/// standing in a 0.9 m door does not clear the jambs' voxels beside its core; its whole body
+/// is recorded in the terrain evidence instead (OccupancyMap::insertFootprintPass), which the
+/// rim rule of the exact footprint reads. The exploration loop
 /// calls this at every pose, as a ground robot's odometry and terrain contact provide this
 /// knowledge.
 /// `update_inner` as for OccupancyMap::insertScan (the loop defers it to its next plan).

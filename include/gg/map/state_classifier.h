@@ -89,7 +89,10 @@ struct MotionResult {
 /// the limits = occupied, see MapConfig::terrain_resolution); FCL body
 /// collision against known occupied cells, or the terrain evidence's returns within the body's
 /// heights = occupied; any unknown cell in the slab of
-/// +-observed_half_height around the sensor over the footprint = unknown; otherwise free.
+/// +-observed_half_height around the sensor over the footprint = unknown; otherwise free. With
+/// MapConfig::exact_footprint the voxel rules (ground, FCL body, slab) see the footprint's core
+/// (voxelCore) and the terrain evidence checks its rim: returns in the body's heights, and an
+/// occupied body voxel under the rim only where rays passed over the part the rim covers.
 /// Occupied takes precedence over unknown. Half a voxel of height tolerance absorbs the map's
 /// height quantisation. The ground is the quantised ground of ground_level.h (the top face of the
 /// highest occupied voxel). Positions are world coordinates; the map frame is internal.
@@ -159,6 +162,10 @@ class StateClassifier {
   Terrain voxelTerrain(double x, double y, double ref_ground_z) const;
   bool slabObserved(double x, double y, double sensor_z) const;
   bool bodyNearOccupied(double x, double y, double ground_z) const;
+  // The exact footprint's rim: true when a map column meeting the footprint disc holds an
+  // occupied voxel in the body's heights whose part under the disc the evidence does not show
+  // free (detail::columnSeenThrough).
+  bool rimUnproven(double x, double y, double ground_z) const;
   CellState cell(const octomap::OcTreeKey& key) const;
   MotionResult sampleMotion(const Vec3& from, const Vec3& to, double yaw) const;
   // classifyAt, with the terrain evidence's body check left out when `evidence_body` is false
@@ -170,6 +177,8 @@ class StateClassifier {
   RobotConfig robot_;
   RobotCollision collision_;
   std::optional<Window> window_;
+  // Radius of the footprint the voxel rules check (voxelCore: smaller with the exact footprint).
+  double voxel_radius_;
   double motion_step_;
   double tolerance_;
   bool fast_paths_ = true;

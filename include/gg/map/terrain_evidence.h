@@ -76,6 +76,13 @@ class TerrainEvidence {
   void insertRay(const Vec3& origin, const Vec3& end, bool hit, double change_tolerance,
                  std::vector<Index>& changed);
 
+  /// Records that cell (ix, iy) is free at height `z`, as a ray passing over it there would (the
+  /// body of a robot standing on it: OccupancyMap::insertFootprintPass); `sensor_z` places a new
+  /// tile's bins as insertRay's origin does. The cell is appended to `changed` when its lowest
+  /// pass fell.
+  void insertPass(std::int64_t ix, std::int64_t iy, double z, double sensor_z,
+                  std::vector<Index>& changed);
+
   /// The evidence of a cell (a default Cell where there is none).
   Cell at(std::int64_t ix, std::int64_t iy) const;
   /// The height band [z, z + kBin) that bit k of cell (ix, iy)'s hit_bins stands for starts at
