@@ -124,6 +124,15 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
       << ", \"to_y\": " << num(c.to.y()) << ", \"reason\": " << quoted(c.reason) << "}";
   }
   o << "],\n";
+  o << "  \"given_up_frontiers\": [";
+  for (std::size_t i = 0; i < r.given_up_frontiers.size() && i < 100; ++i) {
+    const explore::GivenUpFrontier& g = r.given_up_frontiers[i];
+    o << (i ? ", " : "") << "{\"t_s\": " << num(g.t_s) << ", \"x\": " << num(g.at.x())
+      << ", \"y\": " << num(g.at.y()) << ", \"frontiers\": " << g.frontiers
+      << ", \"reason\": " << quoted(g.reason) << "}";
+  }
+  o << "],\n";
+  o << "  \"frontiers_left\": " << r.frontiers_left << ",\n";
   // Wall-clock figures: the only part that differs between two runs of one config and seed.
   const double sim_speed = r.wall_s > 0.0 ? r.sim_time_s / r.wall_s : 0.0;
   o << "  \"wall\": {\n";

@@ -59,6 +59,8 @@ struct Explorer::Impl {
   // What a global drive's ending teaches (RelocationAttempts): blocked edges go, targets that
   // cannot be reached or have been looked at are given up.
   void afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path);
+  // Gives up the frontier cluster at `at` for good and records it with `reason`.
+  void giveUpFrontier(const Vec2& at, const char* reason);
   // Drives back to the start along the global graph (LoopConfig::return_home).
   std::optional<Termination> returnHome();
   void finish(Termination why);

@@ -138,7 +138,7 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
   const FrontierChoice choice = chooseFrontierTarget(
       graph, list, from, min_distance, c,
       [&](const Vec3& n, const Vec3& f) { return Frontiers::visible(*map, n, f); });
-  for (const Vec2& p : choice.give_up) frontiers.clean(p);
+  for (const Vec2& p : choice.give_up) giveUpFrontier(p, "no_graph_node_within_reach");
   if (!choice.target) return std::nullopt;
   const Frontiers::Frontier& f = list[choice.target->frontier];
   relocation_frontier = f.position.head<2>();
@@ -215,7 +215,16 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
   }
   if (then.drop_blocked_edges) dropBlockedEdges(path);
   if (then.give_up_candidate) graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
-  if (then.give_up_frontier) frontiers.clean(*relocation_frontier);
+  if (then.give_up_frontier) {
+    giveUpFrontier(*relocation_frontier, d == Drive::kReached   ? "not_seen_from_the_graph"
+                                         : d == Drive::kBlocked ? "refused_by_ground_truth"
+                                                                : "stopped_short_twice");
+  }
+}
+
+void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason) {
+  const std::size_t removed = frontiers.clean(at);
+  result.given_up_frontiers.push_back({t, at, removed, reason});
 }
 
 void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {
@@ -262,6 +271,7 @@ void Explorer::Impl::finish(Termination why) {
   if (!result.reach_time_to_99_s && last.graph_reach >= 0.99) result.reach_time_to_99_s = t;
   result.termination = why;
   result.completed = why != Termination::kInterrupted;
+  result.frontiers_left = frontiers.size();
   result.sim_time_s = t;
 }
 

@@ -63,13 +63,15 @@ void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const V
   }
 }
 
-void Frontiers::clean(const Vec2& p) {
+std::size_t Frontiers::clean(const Vec2& p) {
   cleaned_.push_back(p);
   const double r2 = clean_radius_ * clean_radius_;
+  const std::size_t before = frontiers_.size();
   for (auto it = frontiers_.begin(); it != frontiers_.end();) {
     it = (it->second.position.head<2>() - p).squaredNorm() <= r2 ? frontiers_.erase(it)
                                                                  : std::next(it);
   }
+  return before - frontiers_.size();
 }
 
 std::size_t Frontiers::neighbours(const Vec2& p, double radius) const {

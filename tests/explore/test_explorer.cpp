@@ -86,6 +86,13 @@ TEST_P(ExplorerMethods, LeavesAStartRoomThroughAStandardDoorInItsCorner) {
   EXPECT_GE(r.coverage.observedFraction(), 0.99);
   EXPECT_GE(r.graph_reach, 0.99);
   EXPECT_TRUE(r.collisions.empty());
+  // An ending states what was left: every cluster given up names its reason.
+  for (const GivenUpFrontier& g : r.given_up_frontiers) {
+    EXPECT_TRUE(g.reason == "no_graph_node_within_reach" || g.reason == "not_seen_from_the_graph" ||
+                g.reason == "stopped_short_twice" || g.reason == "refused_by_ground_truth")
+        << g.reason;
+    EXPECT_LE(g.t_s, r.sim_time_s);
+  }
   c.map.exact_footprint = false;
   const ExploreResult voxels = Explorer(truth, c).run();
   EXPECT_LT(voxels.coverage.observedFraction(), 0.5);

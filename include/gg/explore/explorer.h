@@ -110,6 +110,18 @@ struct CollisionEvent {
   std::string reason;        ///< The ground truth's reason (world::BodyCheck).
 };
 
+/// A frontier cluster the global stage gave up for good (Frontiers::clean), and why.
+struct GivenUpFrontier {
+  double t_s = 0.0;
+  Vec2 at = Vec2::Zero();  ///< The cluster's representative frontier (x, y).
+  /// The known frontiers that giving it up removed (those within LoopConfig::clean_radius_m).
+  std::size_t frontiers = 0;
+  /// "no_graph_node_within_reach": no global-graph node within LoopConfig::frontier_reach_m;
+  /// "not_seen_from_the_graph": reached twice and still a frontier; "stopped_short_twice": the
+  /// map showed the way blocked twice; "refused_by_ground_truth": a step toward it was refused.
+  std::string reason;
+};
+
 /// The outcome of a run.
 struct ExploreResult {
   Termination termination = Termination::kInterrupted;
@@ -129,6 +141,10 @@ struct ExploreResult {
   /// Times the robot stopped because its map showed an obstacle on the path ahead.
   int obstacle_stops = 0;
   std::vector<CollisionEvent> collisions;
+  /// Every frontier cluster given up, in order.
+  std::vector<GivenUpFrontier> given_up_frontiers;
+  /// Frontiers the robot's map still held at the end (known, not given up).
+  std::size_t frontiers_left = 0;
   std::vector<CoverageSample> coverage_samples;
   std::vector<TrajectorySample> trajectory;
   std::vector<IterationRecord> iterations;

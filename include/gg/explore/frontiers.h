@@ -26,8 +26,9 @@ class Frontiers {
   /// Drops frontiers that are no longer frontiers and adds those in the x/y box of `half`
   /// around `center`, at height `sensor_z`; `iteration` stamps new ones.
   void update(const map::OccupancyMap& map, const Vec3& center, const Vec2& half, int iteration);
-  /// Gives up on the frontiers within the clean radius of `p` (x/y), for good.
-  void clean(const Vec2& p);
+  /// Gives up on the frontiers within the clean radius of `p` (x/y), for good; returns how many
+  /// known frontiers that removed.
+  std::size_t clean(const Vec2& p);
 
   struct Frontier {
     Vec3 position;
