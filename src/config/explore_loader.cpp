@@ -77,6 +77,7 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.clean_radius_m = m.number("clean_radius_m", l.clean_radius_m);
   l.progress_timeout_s = m.number("progress_timeout_s", l.progress_timeout_s);
   l.end_without_frontiers = m.boolean("end_without_frontiers", l.end_without_frontiers);
+  l.frontier_approach = m.boolean("frontier_approach", l.frontier_approach);
   l.candidate_refresh_m = m.number("candidate_refresh_m", l.candidate_refresh_m);
   l.frontier_lattice_m = m.number("frontier_lattice_m", l.frontier_lattice_m);
   l.frontier_reach_m = m.number("frontier_reach_m", l.frontier_reach_m);

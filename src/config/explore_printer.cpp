@@ -102,6 +102,7 @@ Section loop(const explore::LoopConfig& l) {
       .real("clean_radius_m", l.clean_radius_m)
       .real("progress_timeout_s", l.progress_timeout_s)
       .flag("end_without_frontiers", l.end_without_frontiers)
+      .flag("frontier_approach", l.frontier_approach)
       .real("candidate_refresh_m", l.candidate_refresh_m)
       .real("frontier_lattice_m", l.frontier_lattice_m)
       .real("frontier_reach_m", l.frontier_reach_m)

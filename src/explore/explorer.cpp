@@ -55,6 +55,8 @@ const char* toString(Outcome o) {
       return "frontier_plan";
     case Outcome::kNoCandidate:
       return "no_candidate";
+    case Outcome::kFrontierApproach:
+      return "frontier_approach";
   }
   return "invalid";
 }

@@ -59,6 +59,10 @@ struct Explorer::Impl {
   // What a global drive's ending teaches (RelocationAttempts): blocked edges go, targets that
   // cannot be reached or have been looked at are given up.
   void afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path);
+  // The frontier approach (LoopConfig::frontier_approach): a frontier within the clean radius
+  // that the robot does not see but a node of the last local graph does is driven to, once,
+  // along the graph, before the global stage gives the frontiers here up; false when none.
+  bool approachFrontier(IterationRecord& rec);
   // Gives up the frontier cluster at `at` for good and records it with `reason`.
   void giveUpFrontier(const Vec2& at, const char* reason);
   // Drives back to the start along the global graph (LoopConfig::return_home).
@@ -95,6 +99,8 @@ struct Explorer::Impl {
   int root_node = -1;  // the global node of the last local graph's root
   // The frontier the last frontier relocation drives to, if it was one.
   std::optional<Vec2> relocation_frontier;
+  // Frontiers (x/y) the global stage has approached (LoopConfig::frontier_approach): once each.
+  std::vector<Vec2> approached_frontiers;
   // The path index of the waypoint the robot was driving to when a step was last refused.
   std::size_t blocked_index = 0;
   // Relocation attempts that ended short of or at each target.

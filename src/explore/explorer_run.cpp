@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "explorer_impl.h"
 
@@ -150,7 +151,11 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   const auto t0 = Clock::now();
   // The local stage has just looked around the robot and found nothing worth driving to.
   graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
-  frontiers.clean(sensor.head<2>());
+  // Before the frontiers here are given up: one the local graph can see from a node the robot
+  // has not driven to is approached first (LoopConfig::frontier_approach), at a watchdog escape
+  // too (the frontier may be what the watchdog is waiting for).
+  if (approachFrontier(rec)) return std::nullopt;
+  giveUpFrontier(sensor.head<2>(), "no_viewpoint_here");
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
   // No frontier left anywhere and no coverage gain for a watchdog period: explored out. A
@@ -222,8 +227,52 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
   }
 }
 
+bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
+  if (!config.loop.frontier_approach) return false;
+  // The local graph of the last local iteration, rooted where the robot stands (or, after a
+  // watchdog escape, near it); its shortest paths are the ones the ranker scored.
+  const ExplorationTree& tree = local->tree();
+  if (tree.nodes.empty() || tree.path_predecessor.size() != tree.nodes.size()) return false;
+  // A watchdog escape comes after a drive: the robot may stand up to a step or two from the
+  // root; it drives to the root first (the look-ahead checks that leg as any other).
+  if ((tree.nodes[tree.root].position - sensor).head<2>().norm() > map->resolution()) return false;
+  const double r2 = frontiers.cleanRadius() * frontiers.cleanRadius();
+  map->updateInner();
+  int best = -1;
+  Vec3 target = Vec3::Zero();
+  for (const Frontiers::Frontier& f : frontiers.list()) {
+    if ((f.position - sensor).head<2>().squaredNorm() > r2) continue;
+    const bool approached =
+        std::any_of(approached_frontiers.begin(), approached_frontiers.end(),
+                    [&](const Vec2& a) { return (a - f.position.head<2>()).norm() < 1e-6; });
+    if (approached || Frontiers::visible(*map, sensor, f.position)) continue;
+    for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+      if (static_cast<int>(i) == tree.root || tree.path_predecessor[i] < 0) continue;
+      if (best >= 0 && tree.nodes[i].cost_from_root >= tree.nodes[best].cost_from_root) continue;
+      if (Frontiers::visible(*map, tree.nodes[i].position, f.position)) {
+        best = static_cast<int>(i);
+        target = f.position;
+      }
+    }
+  }
+  if (best < 0) return false;
+  approached_frontiers.push_back(target.head<2>());
+  std::vector<Vec3> path;
+  for (int v = best; v >= 0; v = tree.path_predecessor[v]) path.push_back(tree.nodes[v].position);
+  std::reverse(path.begin(), path.end());
+  rec.outcome = Outcome::kFrontierApproach;
+  rec.frontiers = frontiers.size();
+  rec.best_node = best;
+  driver->setPath(path);
+  local->adopt(path);
+  drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+  return true;
+}
+
 void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason) {
   const std::size_t removed = frontiers.clean(at);
+  // The global stage's clean at the robot gives up nothing when no frontier is there.
+  if (removed == 0 && std::string(reason) == "no_viewpoint_here") return;
   result.given_up_frontiers.push_back({t, at, removed, reason});
 }
 
@@ -306,7 +355,7 @@ ExploreResult Explorer::run(const Hooks& hooks) {
     bool drive_local = false;
     if (stage == Stage::kLocal) {
       s.localIteration(rec);
-      if (rec.outcome == Outcome::kLocalPlan) {
+      if (rec.outcome == Outcome::kLocalPlan || rec.outcome == Outcome::kFrontierApproach) {
         s.no_gain_windows = 0;
         drive_local = true;
       } else if (++s.no_gain_windows >= s.config.loop.no_gain_windows) {

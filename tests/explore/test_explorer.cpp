@@ -89,7 +89,8 @@ TEST_P(ExplorerMethods, LeavesAStartRoomThroughAStandardDoorInItsCorner) {
   // An ending states what was left: every cluster given up names its reason.
   for (const GivenUpFrontier& g : r.given_up_frontiers) {
     EXPECT_TRUE(g.reason == "no_graph_node_within_reach" || g.reason == "not_seen_from_the_graph" ||
-                g.reason == "stopped_short_twice" || g.reason == "refused_by_ground_truth")
+                g.reason == "stopped_short_twice" || g.reason == "refused_by_ground_truth" ||
+                g.reason == "no_viewpoint_here")
         << g.reason;
     EXPECT_LE(g.t_s, r.sim_time_s);
   }
@@ -97,6 +98,33 @@ TEST_P(ExplorerMethods, LeavesAStartRoomThroughAStandardDoorInItsCorner) {
   const ExploreResult voxels = Explorer(truth, c).run();
   EXPECT_LT(voxels.coverage.observedFraction(), 0.5);
   EXPECT_LT(voxels.graph_reach, 0.5);
+}
+
+// Issue #22, section 2: the office's south-east room, whose 0.9 m door lies in its corner by the
+// east wall, seen from the corridor only through a wedge beside that wall. Unknown Gain, seed 3:
+// its local graph offers no viewpoint there, and without the frontier approach the global stage
+// gave the room's frontiers up and the run ended at 97.8 %. With it, the robot drives to the
+// local graph's node that sees the frontier, once, and explores the room.
+TEST(Explorer, AFrontierTheLocalGraphSeesIsApproachedBeforeItIsGivenUp) {
+  const config::ExploreFile file =
+      config::loadExploreFile(std::string(GG_CONFIGS_DIR) + "/explore/office.yaml");
+  const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);
+  ExploreConfig c = file.config;
+  c.gain.method = gain::GainMethod::kUnknown;
+  c.seed = 3;
+  ASSERT_TRUE(c.loop.frontier_approach);  // the default
+  const ExploreResult on = Explorer(truth, c).run();
+  int approaches = 0;
+  for (const IterationRecord& it : on.iterations) {
+    approaches += it.outcome == Outcome::kFrontierApproach;
+  }
+  EXPECT_GT(approaches, 0);
+  EXPECT_GE(on.coverage.observedFraction(), 0.99);
+  EXPECT_TRUE(on.collisions.empty());
+  c.loop.frontier_approach = false;
+  const ExploreResult off = Explorer(truth, c).run();
+  EXPECT_LT(off.coverage.observedFraction(), 0.99);
+  EXPECT_EQ(off.termination, Termination::kNoCandidates);
 }
 
 TEST(Explorer, SameConfigAndSeedGiveTheSameRun) {

@@ -57,6 +57,12 @@ struct LoopConfig {
   /// candidates: with no frontier in the map, their gain is one the map cannot confirm
   /// (docs/decisions/0005-end-without-frontiers.md).
   bool end_without_frontiers = true;
+  /// When a frontier relocation reached its node and the local stage then finds no viewpoint,
+  /// drive once to the local graph's node nearest along the graph that sees the frontier: the
+  /// global graph's node may not (the second pass of the frontier targets takes any node), and
+  /// a room behind a corner door seen from the corridor offered Unknown Gain no viewpoint, so
+  /// the run ended with the room unexplored (office world, seed 3: 97.8 %). false: no approach.
+  bool frontier_approach = true;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the
   /// local stage has just looked there and found nothing (DSVP "cleans" frontiers within 3 m).
   double clean_radius_m = 3.0;

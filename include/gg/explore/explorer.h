@@ -44,7 +44,10 @@ enum class Outcome {
   kInvalidStart,
   kGlobalPlan,    ///< Relocation to a gain candidate.
   kFrontierPlan,  ///< Relocation toward a global frontier (no gain candidate was left).
-  kNoCandidate
+  kNoCandidate,
+  /// No viewpoint after a frontier relocation reached its node: the drive to the local graph's
+  /// node nearest along it that sees the frontier (LoopConfig::frontier_approach).
+  kFrontierApproach
 };
 const char* toString(Outcome o);
 
@@ -118,7 +121,9 @@ struct GivenUpFrontier {
   std::size_t frontiers = 0;
   /// "no_graph_node_within_reach": no global-graph node within LoopConfig::frontier_reach_m;
   /// "not_seen_from_the_graph": reached twice and still a frontier; "stopped_short_twice": the
-  /// map showed the way blocked twice; "refused_by_ground_truth": a step toward it was refused.
+  /// map showed the way blocked twice; "refused_by_ground_truth": a step toward it was refused;
+  /// "no_viewpoint_here": the frontiers around the robot when a global iteration began (the
+  /// local stage found no viewpoint there; `at` is the robot's position).
   std::string reason;
 };
 

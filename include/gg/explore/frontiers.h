@@ -29,6 +29,8 @@ class Frontiers {
   /// Gives up on the frontiers within the clean radius of `p` (x/y), for good; returns how many
   /// known frontiers that removed.
   std::size_t clean(const Vec2& p);
+  /// The clean radius (m).
+  double cleanRadius() const { return clean_radius_; }
 
   struct Frontier {
     Vec3 position;
