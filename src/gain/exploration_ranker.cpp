@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -21,6 +22,13 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The bit pattern of a coordinate: equal keys are equal positions (the memo must be exact).
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
 }
 
 }  // namespace
@@ -272,6 +280,14 @@ const ExplorationTree& ExplorationRanker::withWalls(const ExplorationTree& tree,
   return wall_tree_;
 }
 
+std::size_t ExplorationRanker::PositionHash::operator()(
+    const std::array<std::uint64_t, 3>& k) const {
+  std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ULL;
+  h ^= k[1] + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+  h ^= k[2] + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+  return static_cast<std::size_t>(h);
+}
+
 RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
   const Clock::time_point t_start = Clock::now();
   const ExplorationTree& tree = inMapFrame(world_tree);
@@ -317,8 +333,24 @@ RankingResult ExplorationRanker::rank(const ExplorationTree& world_tree) {
   const Clock::time_point t_gain = Clock::now();
   evaluator_->prepare(context);
   out.volumetric_gain.resize(n);
+  const bool memo = config_.method == GainMethod::kUnknown && map_ != nullptr;
+  if (memo && !(robot == memo_robot_ && map_->revision() == memo_revision_ &&
+                map_->forgetRevision() == memo_forget_revision_)) {
+    unknown_memo_.clear();
+    memo_robot_ = robot;
+    memo_revision_ = map_->revision();
+    memo_forget_revision_ = map_->forgetRevision();
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    out.volumetric_gain[i] = evaluator_->evaluate(tree.nodes[i].position).volume_m3;
+    const Vec3& p = tree.nodes[i].position;
+    if (!memo) {
+      out.volumetric_gain[i] = evaluator_->evaluate(p).volume_m3;
+      continue;
+    }
+    const auto [it, fresh] =
+        unknown_memo_.try_emplace({bitsOf(p.x()), bitsOf(p.y()), bitsOf(p.z())});
+    if (fresh) it->second = evaluator_->evaluate(p).volume_m3;
+    out.volumetric_gain[i] = it->second;
   }
   out.timings.gain_ms += msSince(t_gain);
 

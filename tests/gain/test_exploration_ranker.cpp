@@ -202,6 +202,34 @@ TEST(ExplorationRankerTest, RealGainsOnAnEmptyMap) {
   }
 }
 
+// Unknown Gain's gains are remembered by node position between the rankings of one solve; a
+// ranking after the map or the robot changed gives what a fresh ranker gives.
+TEST(ExplorationRankerTest, RememberedUnknownGainsAreTheFreshOnes) {
+  map::OccupancyMap m{map::MapConfig()};
+  GainConfig c;
+  c.method = GainMethod::kUnknown;
+  ExplorationRanker ranker(m, c);
+  const ExplorationTree tree = tinyTree();
+  const RankingResult first = ranker.rank(tree);
+  EXPECT_EQ(ranker.rank(tree).volumetric_gain, first.volumetric_gain);
+  // The map changes around node 3: the remembered gains must not survive it.
+  std::vector<Vec3> wall;
+  for (double y = -3.0; y <= 3.0; y += 0.3) {
+    for (double z = 0.0; z <= 2.0; z += 0.3)
+      wall.emplace_back(tree.nodes[3].position.x() + 0.6, y, z);
+  }
+  m.setCells(wall, CellState::kOccupied);
+  const RankingResult after = ranker.rank(tree);
+  ExplorationRanker fresh(m, c);
+  EXPECT_EQ(after.volumetric_gain, fresh.rank(tree).volumetric_gain);
+  EXPECT_NE(after.volumetric_gain, first.volumetric_gain);
+  // Another root (the robot moved): the window moves with it.
+  ExplorationTree moved = tree;
+  moved.root = 1;
+  EXPECT_EQ(ranker.rank(moved).volumetric_gain,
+            ExplorationRanker(m, c).rank(moved).volumetric_gain);
+}
+
 TEST(ExplorationRankerTest, WallsTheMapKnowsJoinTheHullAndBlockTheView) {
   // A row of nodes along y = 0 up to x = 2.4, and a wall the map knows at x = 3.0 ... 3.3 (the
   // sensor-height layer), which no extension hit. Without the walls the hull's east side is

@@ -1,7 +1,9 @@
 #ifndef GG_GAIN_EXPLORATION_RANKER_H_
 #define GG_GAIN_EXPLORATION_RANKER_H_
 
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -142,6 +144,17 @@ class ExplorationRanker {
   std::size_t walls_nodes_seen_ = 0, walls_failures_seen_ = 0;  // tree points already marked
   Vec3 walls_last_node_ = Vec3::Zero(), walls_last_failure_ = Vec3::Zero();
   ExplorationTree local_tree_;  // the map-frame copy of the tree when the frame is shifted
+  // Unknown Gain's gains by node position (bit patterns), for the rankings of one solve: a
+  // node's gain depends only on its position, the map and the window (the robot's position),
+  // so while those are unchanged a node scored by an earlier ranking is not evaluated again
+  // (the planner's early stop ranks the graph once per new node). Exact; rank() clears it when
+  // the robot, the map's revision or its forget revision differ from the stamps.
+  struct PositionHash {
+    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const;
+  };
+  std::unordered_map<std::array<std::uint64_t, 3>, double, PositionHash> unknown_memo_;
+  Vec3 memo_robot_ = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::uint64_t memo_revision_ = 0, memo_forget_revision_ = 0;
   // Scratch reused across calls.
   std::vector<int> predecessor_;
   std::vector<char> chain_state_;
