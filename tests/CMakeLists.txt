@@ -83,11 +83,15 @@ if(GG_BUILD_TOOLS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explore_cli.sh $<TARGET_FILE:graphgain>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/explore)
   set_tests_properties(cli_explore PROPERTIES LABELS cli TIMEOUT 600)
-  # The office world's 0.9 m doors at the shipped settings, both gains explored out.
-  add_test(NAME cli_explore_office
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_office_cli.sh $<TARGET_FILE:graphgain>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/office)
-  set_tests_properties(cli_explore_office PROPERTIES LABELS cli TIMEOUT 900)
+  # Issue #22's worlds at the shipped settings, both gains, explored out: the office's 0.9 m
+  # doors and the 1.1 m passage.
+  foreach(world office narrow_passage)
+    add_test(NAME cli_explore_${world}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explore_world_cli.sh
+                     $<TARGET_FILE:graphgain> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/cli/${world} ${world})
+    set_tests_properties(cli_explore_${world} PROPERTIES LABELS cli TIMEOUT 900)
+  endforeach()
   # graphgain bench: a tiny campaign through ompl_benchmark_statistics, schema, shards, report.
   add_test(NAME cli_bench
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench_cli.sh $<TARGET_FILE:graphgain>

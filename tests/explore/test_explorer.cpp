@@ -235,8 +235,8 @@ namespace {
 // Every shipped exploration config loads under the strict reader and validates.
 TEST(ExploreConfigs, EveryShippedConfigLoads) {
   const std::string dir = std::string(GG_CONFIGS_DIR) + "/explore/";
-  for (const char* name :
-       {"railing_room", "railing_alcove", "railing_hall", "indoor_corridors", "office", "geb079"}) {
+  for (const char* name : {"railing_room", "railing_alcove", "railing_hall", "indoor_corridors",
+                           "office", "narrow_passage", "geb079"}) {
     SCOPED_TRACE(name);
     const config::ExploreFile f = config::loadExploreFile(dir + name + ".yaml");
     EXPECT_FALSE(f.world.empty());
