@@ -52,6 +52,8 @@ ExplorationRRG::ExplorationRRG(const ob::SpaceInformationPtr& si)
                        &ExplorationRRG::getGoalBias, "0.:.05:1.");
   declareParam<double>("sample_radius", this, &ExplorationRRG::setSampleRadius,
                        &ExplorationRRG::getSampleRadius, "0.:1.:100.");
+  declareParam<double>("bridge_bias", this, &ExplorationRRG::setBridgeBias,
+                       &ExplorationRRG::getBridgeBias, "0.:.05:1.");
   declareParam<unsigned>("saturation_attempts", this, &ExplorationRRG::setSaturationAttempts,
                          &ExplorationRRG::getSaturationAttempts, "1:100:100000");
   declareParam<bool>("merge_failures", this, &ExplorationRRG::setMergeFailures,
@@ -113,6 +115,11 @@ void ExplorationRRG::setGoalBias(double v) {
 void ExplorationRRG::setSampleRadius(double v) {
   require(std::isfinite(v) && v >= 0.0, "sample_radius", v, "must be finite and >= 0 (0: auto)");
   sample_radius_ = v;
+}
+
+void ExplorationRRG::setBridgeBias(double v) {
+  require(std::isfinite(v) && v >= 0.0 && v <= 1.0, "bridge_bias", v, "must be in [0, 1]");
+  bridge_bias_ = v;
 }
 
 void ExplorationRRG::setSaturationAttempts(unsigned v) {

@@ -38,6 +38,14 @@ void ExplorationRRG::sampleInWindow(ob::State* out) {
     sampler_->sampleUniform(out);
     return;
   }
+  if (bridge_bias_ > 0.0 && classifier_ != nullptr && rng().uniform01() < bridge_bias_) {
+    Vec3 p;
+    if (bridgeSample(&p)) {
+      adapter_->setPosition(out, p);
+      adapter_->setYaw(out, rng().uniformReal(-M_PI, M_PI));
+      if (si_->satisfiesBounds(out)) return;
+    }
+  }
   // Uniform in the disc around the root (DSVP: radius = half the window diagonal), so targets
   // near the window's edge fall outside it and are recorded as beyond-window failures.
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -52,6 +60,34 @@ void ExplorationRRG::sampleInWindow(ob::State* out) {
   // A disc mostly outside the space (a small world): the last sample clamped into the bounds.
   // Not OMPL's sampler, whose generator is not the planner's seed: the run stays reproducible.
   si_->enforceBounds(out);
+}
+
+bool ExplorationRRG::bridgeSample(Vec3* out) {
+  const map::StateClassifier& c = classifier_->checker().classifier();
+  const map::OccupancyMap& m = c.map();
+  const map::RobotConfig& robot = c.robot();
+  // Body height above the root's ground: the voxels a door's jambs and a wall occupy.
+  const double z =
+      root_position_.z() - robot.sensor_height + robot.ground_clearance + 0.5 * robot.body_height;
+  // Midpoints near the graph, where a door the graph has not crossed lies: a uniform midpoint in
+  // the window would meet a doorway once in tens of thousands of tries.
+  for (int k = 0; k < kBridgeTries; ++k) {
+    const Node* n =
+        nodes_[static_cast<std::size_t>(rng().uniformInt(0, static_cast<int>(nodes_.size()) - 1))];
+    const double r = kBridgeReach * std::sqrt(rng().uniform01());
+    const double a = rng().uniformReal(-M_PI, M_PI);
+    const double h = rng().uniformReal(-M_PI, M_PI);
+    const Vec2 mid(n->position.x() + r * std::cos(a), n->position.y() + r * std::sin(a));
+    const Vec2 half = 0.5 * kBridgeLength * Vec2(std::cos(h), std::sin(h));
+    if (m.cellState(Vec3(mid.x(), mid.y(), z)) != CellState::kFree) continue;
+    if (m.cellState(Vec3(mid.x() + half.x(), mid.y() + half.y(), z)) != CellState::kOccupied ||
+        m.cellState(Vec3(mid.x() - half.x(), mid.y() - half.y(), z)) != CellState::kOccupied) {
+      continue;
+    }
+    *out = Vec3(mid.x(), mid.y(), root_position_.z());
+    return true;
+  }
+  return false;
 }
 
 ExplorationRRG::Node* ExplorationRRG::nearest(const Node& query) const {

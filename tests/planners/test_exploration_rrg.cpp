@@ -311,3 +311,64 @@ TEST(ClassifyingMotionValidatorTest, CountersAndLastValidAreOmplConformant) {
 
 }  // namespace
 }  // namespace gg::planners
+
+namespace gg::planners {
+namespace {
+
+// A 3.3 m x 3 m room on an observed floor whose only exit is a door of three free voxels in its
+// east wall (x in [0.3, 0.6), y in [-0.6, 0.3)): the 0.6 m body passes only with its centre
+// within 0.15 m of the door's axis. Most uniform samples fall outside the room and send the
+// room's nodes into its walls (the office world's start room, seed 4); over ten seeds the bridge
+// test's samples, in the doorway, let the graph leave the room more often.
+TEST(BridgeSamplesTest, TheGraphCrossesANarrowDoorMoreOften) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  map::OccupancyMap map{map::MapConfig()};
+  test::makeObservedFloor(map, Vec2(-9.0, -9.0), Vec2(9.0, 9.0));
+  test::fillBox(map, Vec3(0.3, -1.8, 0.0), Vec3(0.6, -0.6, 2.4), CellState::kOccupied);
+  test::fillBox(map, Vec3(0.3, 0.3, 0.0), Vec3(0.6, 1.8, 2.4), CellState::kOccupied);
+  test::fillBox(map, Vec3(-3.3, -1.8, 0.0), Vec3(0.6, -1.5, 2.4), CellState::kOccupied);
+  test::fillBox(map, Vec3(-3.3, 1.5, 0.0), Vec3(0.6, 1.8, 2.4), CellState::kOccupied);
+  test::fillBox(map, Vec3(-3.3, -1.8, 0.0), Vec3(-3.0, 1.8, 2.4), CellState::kOccupied);
+  auto classifier = std::make_shared<map::StateClassifier>(map, map::RobotConfig());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds b(3);
+  b.setLow(-20.0);
+  b.setHigh(20.0);
+  space->setBounds(b);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  installClassifier(si, classifier);
+  si->setup();
+  auto ranker = std::make_shared<XRanker>();
+  const auto crossings = [&](double bridge_bias) {
+    int crossed = 0;
+    for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+      auto planner = std::make_shared<ExplorationRRG>(si);
+      planner->setWindowHalfX(8.0);
+      planner->setWindowHalfY(8.0);
+      planner->setMode(ExplorationRRG::Mode::kExploration);
+      planner->setRanker(ranker);
+      planner->setSeed(seed);
+      planner->setBridgeBias(bridge_bias);
+      planner->setMinNewNodesWithGain(200);  // grow the full node budget
+      auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+      ob::ScopedState<> s(space);
+      s = std::vector<double>{-1.5, 0.0, 0.75};
+      pdef->addStartState(s);
+      pdef->setGoal(std::make_shared<ExplorationGoal>(si));
+      planner->setProblemDefinition(pdef);
+      planner->setup();
+      planner->solve(ob::timedPlannerTerminationCondition(10.0));
+      const ExplorationTree& tree = planner->getExplorationTree();
+      crossed += std::any_of(tree.nodes.begin(), tree.nodes.end(),
+                             [](const TreeNode& n) { return n.position.x() > 1.0; });
+    }
+    return crossed;
+  };
+  const int uniform = crossings(0.0), bridge = crossings(0.2);
+  EXPECT_GT(bridge, uniform);
+  EXPECT_GE(bridge, 8);
+  EXPECT_THROW(ExplorationRRG(si).setBridgeBias(1.5), ompl::Exception);
+}
+
+}  // namespace
+}  // namespace gg::planners

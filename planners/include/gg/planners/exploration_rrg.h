@@ -50,6 +50,11 @@ inline constexpr double kDsvpConnectionFactor = 3.0;
 /// Growth stops after kDsvpAttemptGuardFactor x (nodes + 1) extension attempts: DSVP's guard
 /// against a graph that cannot grow any more.
 inline constexpr unsigned long kDsvpAttemptGuardFactor = 1000;
+/// The bridge test's segment length (m), the reach (m) of its midpoints around a random node
+/// of the graph, and its tries per bridge sample (setBridgeBias).
+inline constexpr double kBridgeLength = 1.2;
+inline constexpr double kBridgeReach = 2.0;
+inline constexpr int kBridgeTries = 20;
 /// @}
 
 /// @anchor gExplorationRRG
@@ -234,6 +239,14 @@ class ExplorationRRG : public ompl::base::Planner {
   double getGoalBias() const { return goal_bias_; }
   void setSampleRadius(double v);
   double getSampleRadius() const { return sample_radius_; }
+  /// Fraction of exploration samples drawn by the bridge test (0: none, DSVP): a segment of
+  /// kBridgeLength, its midpoint within kBridgeReach of a random node, whose ends both lie in
+  /// occupied voxels at body height and whose midpoint lies in a free one gives the midpoint, a
+  /// point in a door or a gap; with none found in kBridgeTries tries the sample is uniform. Off
+  /// in exploration: on the office world it moved which seed fails to leave its start room, not
+  /// how many (docs/decisions/0013-bridge-samples.md).
+  void setBridgeBias(double v);
+  double getBridgeBias() const { return bridge_bias_; }
   /// Exploration mode stops growing after this many consecutive attempts without a new node
   /// (default 10000; docs/decisions/0004-saturation-attempts-10000.md gives the measurements).
   void setSaturationAttempts(unsigned v);
@@ -325,6 +338,9 @@ class ExplorationRRG : public ompl::base::Planner {
   unsigned min_new_nodes_with_gain_ = 120;
   double goal_bias_ = 0.05;
   double sample_radius_ = 0.0;  // 0: half the window diagonal
+  double bridge_bias_ = 0.0;
+  // One bridge-test sample (sensor position, world frame) into `out`; false when none was found.
+  bool bridgeSample(Vec3* out);
   unsigned saturation_attempts_ = 10000;
   bool merge_failures_ = true;
   double carried_vch_margin_ = 2.0;
