@@ -63,8 +63,9 @@ struct Explorer::Impl {
   // that the robot does not see but a node of the last local graph does is driven to, once,
   // along the graph, before the global stage gives the frontiers here up; false when none.
   bool approachFrontier(IterationRecord& rec);
-  // Gives up the frontier cluster at `at` for good and records it with `reason`.
-  void giveUpFrontier(const Vec2& at, const char* reason);
+  // Gives up the frontier cluster at `at` for good and records it with `reason` (unless it
+  // removed no frontier and `record_if_none` is false: the global stage's clean at the robot).
+  void giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none = true);
   // Drives back to the start along the global graph (LoopConfig::return_home).
   std::optional<Termination> returnHome();
   void finish(Termination why);

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <string>
 
 #include "explorer_impl.h"
 
@@ -155,7 +154,7 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   // has not driven to is approached first (LoopConfig::frontier_approach), at a watchdog escape
   // too (the frontier may be what the watchdog is waiting for).
   if (approachFrontier(rec)) return std::nullopt;
-  giveUpFrontier(sensor.head<2>(), "no_viewpoint_here");
+  giveUpFrontier(sensor.head<2>(), "no_viewpoint_here", /*record_if_none=*/false);
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
   // No frontier left anywhere and no coverage gain for a watchdog period: explored out. A
@@ -269,10 +268,9 @@ bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
   return true;
 }
 
-void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason) {
+void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none) {
   const std::size_t removed = frontiers.clean(at);
-  // The global stage's clean at the robot gives up nothing when no frontier is there.
-  if (removed == 0 && std::string(reason) == "no_viewpoint_here") return;
+  if (removed == 0 && !record_if_none) return;
   result.given_up_frontiers.push_back({t, at, removed, reason});
 }
 

@@ -151,18 +151,10 @@ bool columnSeenThrough(const TerrainEvidence& evidence, const Vec2& lo, const Ve
   // The square's cells: its faces lie on cell faces (the voxel edge is a multiple of the cell's
   // in every shipped config), so the cells are those of its inner points.
   const double in = 1e-6 * evidence.resolution();
-  const std::int64_t ix0 = evidence.index(lo.x() + in), ix1 = evidence.index(hi.x() - in);
-  const std::int64_t iy0 = evidence.index(lo.y() + in), iy1 = evidence.index(hi.y() - in);
-  const double half = 0.5 * evidence.resolution();
-  for (std::int64_t ix = ix0; ix <= ix1; ++ix) {
-    const double dx = std::max(0.0, std::abs(x - evidence.centre(ix)) - half);
-    for (std::int64_t iy = iy0; iy <= iy1; ++iy) {
-      const double dy = std::max(0.0, std::abs(y - evidence.centre(iy)) - half);
-      if (dx * dx + dy * dy >= radius * radius) continue;
-      if (!(evidence.at(ix, iy).pass_min < top)) return false;
-    }
-  }
-  return true;
+  return evidence.forEachCellOverlapping(
+      evidence.index(lo.x() + in), evidence.index(hi.x() - in), evidence.index(lo.y() + in),
+      evidence.index(hi.y() - in), Vec2(x, y), radius,
+      [&](std::int64_t ix, std::int64_t iy) { return evidence.at(ix, iy).pass_min < top; });
 }
 
 bool evidenceBodyMayHitAlong(const TerrainEvidence& evidence, const Vec2& a, const Vec2& b,

@@ -255,6 +255,10 @@ void OccupancyMap::insertTerrain(const std::vector<Vec3>& points, const Vec3& or
     const Vec3 end = hit ? p : Vec3(origin_local + d * (config_.max_range / len));
     terrain_->insertRay(origin_local, end, hit, kChangeTolerance, terrain_changed_);
   }
+  markTerrainChanged();
+}
+
+void OccupancyMap::markTerrainChanged() {
   const double res = config_.resolution;
   for (const TerrainEvidence::Index& i : terrain_changed_) {
     const unsigned kx = clampedKey(terrain_->centre(i.x), res);
@@ -268,25 +272,16 @@ void OccupancyMap::insertFootprintPass(const Vec2& xy, double radius, double gro
   if (!terrain_) return;
   const Vec3 c = toLocal(Vec3(xy.x(), xy.y(), ground_z));
   const double sensor_local = sensor_z - origin_.z();
-  const double half = 0.5 * terrain_->resolution();
   terrain_changed_.clear();
-  const std::int64_t ix0 = terrain_->index(c.x() - radius), ix1 = terrain_->index(c.x() + radius);
-  const std::int64_t iy0 = terrain_->index(c.y() - radius), iy1 = terrain_->index(c.y() + radius);
-  for (std::int64_t ix = ix0; ix <= ix1; ++ix) {
-    const double dx = std::max(0.0, std::abs(c.x() - terrain_->centre(ix)) - half);
-    for (std::int64_t iy = iy0; iy <= iy1; ++iy) {
-      const double dy = std::max(0.0, std::abs(c.y() - terrain_->centre(iy)) - half);
-      if (dx * dx + dy * dy >= radius * radius) continue;
-      terrain_->insertPass(ix, iy, c.z() + height, sensor_local, terrain_changed_);
-    }
-  }
+  terrain_->forEachCellOverlapping(terrain_->index(c.x() - radius), terrain_->index(c.x() + radius),
+                                   terrain_->index(c.y() - radius), terrain_->index(c.y() + radius),
+                                   c.head<2>(), radius, [&](std::int64_t ix, std::int64_t iy) {
+                                     terrain_->insertPass(ix, iy, c.z() + height, sensor_local,
+                                                          terrain_changed_);
+                                     return true;
+                                   });
   if (terrain_changed_.empty()) return;
-  const double res = config_.resolution;
-  for (const TerrainEvidence::Index& i : terrain_changed_) {
-    const unsigned kx = clampedKey(terrain_->centre(i.x), res);
-    const unsigned ky = clampedKey(terrain_->centre(i.y), res);
-    terrain_changes_->mark(kx, kx, ky, ky, revision_ + 1);
-  }
+  markTerrainChanged();
   ++revision_;
 }
 

@@ -169,6 +169,8 @@ class OccupancyMap {
   void insertKeepingOccupied(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
   // Records the scan's rays in terrain_ (origin in the map frame) and stamps what changed.
   void insertTerrain(const std::vector<Vec3>& points, const Vec3& origin_local);
+  // Stamps the tiles of the cells in terrain_changed_ with the next revision.
+  void markTerrainChanged();
 
   MapConfig config_;
   Vec3 origin_ = Vec3::Zero();

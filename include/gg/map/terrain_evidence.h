@@ -1,7 +1,9 @@
 #ifndef GG_MAP_TERRAIN_EVIDENCE_H_
 #define GG_MAP_TERRAIN_EVIDENCE_H_
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -117,6 +119,22 @@ class TerrainEvidence {
   float lowestPass(const Vec2& lo, const Vec2& hi) const;
   /// True when nothing was recorded.
   bool empty() const { return tiles_ == 0; }
+  /// Calls fn(ix, iy) for every cell of [ix0, ix1] x [iy0, iy1] whose square the disc of
+  /// `radius` around `c` (map frame) overlaps (touching is no overlap, as in the ground truth's
+  /// body check), row by row, until fn returns false; returns false when fn stopped it.
+  template <typename Fn>
+  bool forEachCellOverlapping(std::int64_t ix0, std::int64_t ix1, std::int64_t iy0,
+                              std::int64_t iy1, const Vec2& c, double radius, Fn&& fn) const {
+    const double half = 0.5 * resolution_, r2 = radius * radius;
+    for (std::int64_t ix = ix0; ix <= ix1; ++ix) {
+      const double dx = std::max(0.0, std::abs(c.x() - centre(ix)) - half);
+      for (std::int64_t iy = iy0; iy <= iy1; ++iy) {
+        const double dy = std::max(0.0, std::abs(c.y() - centre(iy)) - half);
+        if (dx * dx + dy * dy < r2 && !fn(ix, iy)) return false;
+      }
+    }
+    return true;
+  }
 
  private:
   struct Tile {
