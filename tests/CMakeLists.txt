@@ -21,7 +21,8 @@ gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classi
             map/test_terrain_evidence.cpp map/test_exact_footprint.cpp
             DEPS gg::map gg::config gg::sensor)
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
-                                 world/test_railing_alcove.cpp
+                                 world/test_railing_alcove.cpp world/test_scan_floor.cpp
+                                 world/test_terrain.cpp
             DEPS gg::world gg::config gg::sensor gg_octomap)
 gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
                                    explore/test_global_stage.cpp explore/test_graph_reach_meter.cpp
@@ -92,6 +93,13 @@ if(GG_BUILD_TOOLS)
                      ${CMAKE_CURRENT_BINARY_DIR}/cli/${world} ${world})
     set_tests_properties(cli_explore_${world} PROPERTIES LABELS cli TIMEOUT 900)
   endforeach()
+  # The 80 m x 80 m outdoor field on sloped, noisy ground, in short form: 150 s simulated, 35 %
+  # observed (seed 1 has 46 % with Graph Gain, 44 % with Unknown Gain; both reach 100 % later).
+  add_test(NAME cli_explore_outdoor
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explore_world_cli.sh
+                   $<TARGET_FILE:graphgain> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli/outdoor outdoor 150 0.35)
+  set_tests_properties(cli_explore_outdoor PROPERTIES LABELS cli TIMEOUT 900)
   # graphgain bench: a tiny campaign through ompl_benchmark_statistics, schema, shards, report.
   add_test(NAME cli_bench
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bench_cli.sh $<TARGET_FILE:graphgain>
@@ -121,14 +129,14 @@ if(GG_BUILD_TOOLS)
              COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/real_maps/geb079.yaml"
                      --probe-z 0.65 --out "${CMAKE_CURRENT_BINARY_DIR}/cli/geb079")
     set_tests_properties(cli_world_geb079 PROPERTIES LABELS cli TIMEOUT 300)
-    # A minute of exploration on the real scan as ground truth.
+    # A minute of exploration on the real scan as ground truth, with the terrain evidence on the
+    # scan floor model's floor (docs/decisions/0014-scan-floor-model.md): 99 % observed within
+    # the minute (seed 1 has it after 22 s).
     add_test(NAME cli_explore_geb079
              COMMAND graphgain explore --config "${PROJECT_SOURCE_DIR}/configs/explore/geb079.yaml"
                      --max-sim-time 60 --no-pictures --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_geb079")
-    # The robot must have left its start (a config whose rules blocked it all round printed the
-    # summary too, after 0.0 m).
     set_tests_properties(cli_explore_geb079 PROPERTIES LABELS cli TIMEOUT 600
-                         PASS_REGULAR_EXPRESSION "robot: +[1-9][0-9]*\\.[0-9]+ m driven")
+                         PASS_REGULAR_EXPRESSION "coverage: +observed (99|100)\\.[0-9]+ %")
   endif()
 endif()
 

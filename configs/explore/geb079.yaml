@@ -15,9 +15,11 @@ map:
   # gains ended with no candidate at 69.7 % observed; at 0.15 m both reach 100 % (seed 1).
   resolution: 0.15
   keep_occupied: true
-  # No terrain evidence: docs/decisions/0003-no-terrain-evidence-on-geb079.md
-  terrain_resolution: 0.0
-  # so the voxels check the whole footprint (docs/decisions/0011-exact-footprint.md)
+  # The terrain evidence is on (the exploration default), on the scan floor model's floor
+  # (docs/decisions/0014-scan-floor-model.md); before that model it was off here.
+  # The exact footprint is off: with 0.15 m voxels its core's sensor slab reaches voxels beside
+  # the robot that the LiDAR's lowest beam never sees, so the first motion out of the start is
+  # "unobserved" (decision 0014); the voxels check the whole footprint.
   exact_footprint: false
 loop:
   max_sim_time_s: 3600.0

@@ -88,6 +88,8 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.max_iterations = integer(m, "max_iterations", l.max_iterations);
   l.max_sim_time_s = m.number("max_sim_time_s", l.max_sim_time_s);
   l.stall_time_s = m.number("stall_time_s", l.stall_time_s);
+  l.gainless_distance_m = m.number("gainless_distance_m", l.gainless_distance_m);
+  l.gainless_min_gain = m.number("gainless_min_gain", l.gainless_min_gain);
   l.stall_min_gain = m.number("stall_min_gain", l.stall_min_gain);
   l.return_home = m.boolean("return_home", l.return_home);
   l.planner_time_limit_s = m.number("planner_time_limit_s", l.planner_time_limit_s);

@@ -114,6 +114,8 @@ Section loop(const explore::LoopConfig& l) {
       .real("max_sim_time_s", l.max_sim_time_s)
       .real("stall_time_s", l.stall_time_s)
       .real("stall_min_gain", l.stall_min_gain)
+      .real("gainless_distance_m", l.gainless_distance_m)
+      .real("gainless_min_gain", l.gainless_min_gain)
       .flag("return_home", l.return_home)
       .real("planner_time_limit_s", l.planner_time_limit_s)
       .flag("global_vch_memory", l.global_vch_memory);

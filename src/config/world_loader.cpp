@@ -115,9 +115,31 @@ std::optional<world::UnknownCells> parseUnknown(YamlMap& m, const std::string& v
   m.fail("unknown", "expected 'auto', 'unobserved', 'occupied' or 'free', got '" + v + "'");
 }
 
+// `source.floor`: the scan floor model and its sizes.
+world::ScanFloorConfig parseFloor(YamlMap& f) {
+  world::ScanFloorConfig c;
+  const std::string model = f.string("model", world::toString(c.model));
+  bool known = false;
+  for (const auto m : {world::ScanFloorConfig::Model::kAuto, world::ScanFloorConfig::Model::kNone,
+                       world::ScanFloorConfig::Model::kScan}) {
+    if (model == world::toString(m)) {
+      c.model = m;
+      known = true;
+    }
+  }
+  if (!known) f.fail("model", "expected 'auto', 'none' or 'scan', got '" + model + "'");
+  c.noise_m = f.number("noise_m", c.noise_m);
+  c.window_m = f.number("window_m", c.window_m);
+  c.max_hole_m = f.number("max_hole_m", c.max_hole_m);
+  c.band_m = f.number("band_m", c.band_m);
+  f.finish();
+  return c;
+}
+
 world::GroundTruth fromFile(const std::string& path, const std::string& name,
                             std::optional<world::UnknownCells> unknown, bool solid, double mesh_res,
-                            const Pose2& start, std::optional<double> probe_z) {
+                            const Pose2& start, std::optional<double> probe_z,
+                            const world::ScanFloorConfig& floor = world::ScanFloorConfig()) {
   const std::string ext = extensionOf(path);
   if (isOctree(ext)) {
     const auto tree = readOctree(path);
@@ -131,7 +153,7 @@ world::GroundTruth fromFile(const std::string& path, const std::string& name,
       }
       unknown = any_free ? world::UnknownCells::kUnobserved : world::UnknownCells::kFree;
     }
-    return world::groundTruthFromOctree(*tree, *unknown, name, start, probe_z);
+    return world::groundTruthFromOctree(*tree, *unknown, name, start, probe_z, floor);
   }
   if (isMesh(ext)) {
     world::MeshVoxelizerConfig mc;
@@ -171,6 +193,15 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
     spec.has_floor = f.boolean("enabled", true);
     spec.floor_height = f.number("height", spec.floor_height);
     spec.floor_thickness = f.number("thickness", spec.floor_thickness);
+    if (f.has("slope")) spec.terrain.slope = f.vec2("slope");
+    if (f.has("noise")) {
+      YamlMap n = f.map("noise");
+      spec.terrain.noise_amplitude = n.number("amplitude", spec.terrain.noise_amplitude);
+      spec.terrain.noise_spacing = n.number("spacing", spec.terrain.noise_spacing);
+      spec.terrain.noise_seed =
+          static_cast<unsigned>(n.whole("seed", spec.terrain.noise_seed, 0, 4294967295LL));
+      n.finish();
+    }
     f.finish();
   }
   if (top.has("source")) {
@@ -183,6 +214,15 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
     const std::string fill = s.string("fill", "surface");
     if (fill != "surface" && fill != "solid") s.fail("fill", "expected 'surface' or 'solid'");
     spec.source_solid = fill == "solid";
+    if (s.has("floor")) {
+      YamlMap f = s.map("floor");
+      spec.source_floor = parseFloor(f);
+      try {
+        spec.source_floor.validate();
+      } catch (const ConfigError& e) {
+        throw ConfigError(path + ": " + e.what());
+      }
+    }
     s.finish();
   }
   readPrimitives(top, spec);
@@ -213,7 +253,8 @@ world::GroundTruth loadWorld(const std::string& path, const WorldOverrides& o) {
     // standable surface of its column (analyzeFloor).
     const std::optional<double> probe = o.start_probe_z ? o.start_probe_z : spec.start_probe_z;
     return fromFile(spec.source_file, spec.name, spec.source_unknown, spec.source_solid,
-                    o.mesh_resolution.value_or(spec.resolution), spec.start, probe);
+                    o.mesh_resolution.value_or(spec.resolution), spec.start, probe,
+                    spec.source_floor);
   }
   if (!o.start) {
     throw ConfigError(path + ": an octree or mesh file carries no start pose; pass one (--start)");

@@ -28,6 +28,8 @@ void LoopConfig::validate() const {
   c.positive("max_sim_time_s", max_sim_time_s);
   c.positive("stall_time_s", stall_time_s);
   c.inRange("stall_min_gain", stall_min_gain, 0.0, 1.0);
+  c.nonNegative("gainless_distance_m", gainless_distance_m);
+  c.inRange("gainless_min_gain", gainless_min_gain, 0.0, 1.0);
   c.positive("planner_time_limit_s", planner_time_limit_s);
   // The robot must not cross a waypoint's tolerance disc in one step, or it would circle it.
   c.require(max_speed_mps * control_dt_s <= 1.0,

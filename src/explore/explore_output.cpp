@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
@@ -108,22 +109,29 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   o << "  \"observed_area_m2\": " << num(r.coverage.observed_m2) << ",\n";
   o << "  \"explored_volume_m3\": " << num(r.coverage.explored_volume_m3) << ",\n";
   o << "  \"collisions\": " << collisions << ",\n";
+  o << "  \"scan_hole_refusals\": " << r.scan_hole_refusals.size() << ",\n";
   o << "  \"iterations\": " << r.iterations.size() << ",\n";
   o << "  \"local_iterations\": " << r.local_iterations << ",\n";
   o << "  \"global_relocations\": " << r.global_relocations << ",\n";
   o << "  \"planner_time_limits\": " << r.planner_time_limits << ",\n";
   o << "  \"obstacle_stops\": " << r.obstacle_stops << ",\n";
   o << "  \"watchdog_relocations\": " << r.watchdog_relocations << ",\n";
+  o << "  \"gainless_relocations\": " << r.gainless_relocations << ",\n";
   o << "  \"max_speed_mps\": " << num(config.loop.max_speed_mps) << ",\n";
   o << "  \"replan_period_s\": " << num(config.loop.replan_period_s) << ",\n";
-  o << "  \"collision_events\": [";
-  for (std::size_t i = 0; i < r.collisions.size() && i < 100; ++i) {
-    const explore::CollisionEvent& c = r.collisions[i];
-    o << (i ? ", " : "") << "{\"t_s\": " << num(c.t_s) << ", \"x\": " << num(c.from.x())
-      << ", \"y\": " << num(c.from.y()) << ", \"to_x\": " << num(c.to.x())
-      << ", \"to_y\": " << num(c.to.y()) << ", \"reason\": " << quoted(c.reason) << "}";
-  }
-  o << "],\n";
+  // The first 100 refused steps of a list (collisions, scan-hole refusals) as a JSON array.
+  const auto events = [&](const char* key, const std::vector<explore::CollisionEvent>& list) {
+    o << "  \"" << key << "\": [";
+    for (std::size_t i = 0; i < list.size() && i < 100; ++i) {
+      const explore::CollisionEvent& c = list[i];
+      o << (i ? ", " : "") << "{\"t_s\": " << num(c.t_s) << ", \"x\": " << num(c.from.x())
+        << ", \"y\": " << num(c.from.y()) << ", \"to_x\": " << num(c.to.x())
+        << ", \"to_y\": " << num(c.to.y()) << ", \"reason\": " << quoted(c.reason) << "}";
+    }
+    o << "],\n";
+  };
+  events("collision_events", r.collisions);
+  events("scan_hole_refusal_events", r.scan_hole_refusals);
   o << "  \"given_up_frontiers\": [";
   for (std::size_t i = 0; i < r.given_up_frontiers.size() && i < 100; ++i) {
     const explore::GivenUpFrontier& g = r.given_up_frontiers[i];

@@ -35,6 +35,8 @@ const char* toString(Termination t) {
       return "sim_time_cap";
     case Termination::kStalled:
       return "stalled";
+    case Termination::kDrivenWithoutGain:
+      return "driven_without_gain";
     case Termination::kInterrupted:
       return "interrupted";
   }
@@ -194,6 +196,13 @@ bool Explorer::Impl::obstacleAhead() {
   return false;
 }
 
+bool Explorer::Impl::isScanHoleRefusal(const CollisionEvent& e) const {
+  const auto starts = [&e](const char* prefix) { return e.reason.rfind(prefix, 0) == 0; };
+  if (starts("unobserved floor")) return true;
+  return starts("untraversable: drop") &&
+         truth.scanHoleNear(e.to.x(), e.to.y(), config.robot.footprintRadius());
+}
+
 void Explorer::Impl::feelContact(const Vec2& at) {
   // The robot learns from touching: the ground-truth voxels its body would meet at the refused
   // position become occupied in its map, and the floor under it takes its true state (free
@@ -243,6 +252,11 @@ void Explorer::Impl::sampleCoverage() {
     best_observed = s.observed;
     last_gain_t = t;
   }
+  if (s.observed > gainless_mark_observed + config.loop.gainless_min_gain) {
+    gainless_mark_observed = s.observed;
+    gainless_mark_m = result.distance_m;
+    gainless_relocated = false;
+  }
   if (!result.time_to_95_s && s.observed >= 0.95) result.time_to_95_s = t;
   if (!result.time_to_99_s && s.observed >= 0.99) result.time_to_99_s = t;
   if (!result.reach_time_to_95_s && s.graph_reach >= 0.95) result.reach_time_to_95_s = t;
@@ -263,6 +277,7 @@ std::optional<Termination> Explorer::Impl::shouldStop(int iterations) const {
   if (iterations >= config.loop.max_iterations) return Termination::kIterationCap;
   if (t >= config.loop.max_sim_time_s) return Termination::kSimTimeCap;
   if (t - last_gain_t >= config.loop.stall_time_s) return Termination::kStalled;
+  if (gainless_relocated && drivenWithoutGain()) return Termination::kDrivenWithoutGain;
   return std::nullopt;
 }
 
@@ -327,9 +342,16 @@ Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
     t += dt;
     if (r == StepResult::kBlocked) {
       // The ground truth does not allow the step: a collision, reported and never hidden. The
-      // robot stays where it is and the plan is abandoned.
+      // robot stays where it is and the plan is abandoned. A refusal for a hole in a scan's
+      // floor (unobserved floor, or a drop where the floor model left a hole) is the scan's
+      // gap, not something the robot hit: it is counted apart under its own name.
       const Vec2 refused = driver->refusedAt();
-      result.collisions.push_back(CollisionEvent{t, from, refused, driver->refusalReason()});
+      CollisionEvent event{t, from, refused, driver->refusalReason()};
+      if (isScanHoleRefusal(event)) {
+        result.scan_hole_refusals.push_back(std::move(event));
+      } else {
+        result.collisions.push_back(std::move(event));
+      }
       feelContact(refused);
       blocked_index = driver->nextIndex();
       driver->clearPath();

@@ -32,9 +32,18 @@ struct Explorer::Impl {
   bool obstacleAhead();
   /// A refused step: what the bumper and wheels report at the refused position (see drive()).
   void feelContact(const Vec2& at);
+  // Whether a refusal is a hole of a scanned floor: the ground truth's "unobserved floor", or a
+  // drop under a footprint that meets a hole the scan floor model left (GroundTruth::scanHoleNear).
+  bool isScanHoleRefusal(const CollisionEvent& e) const;
   void sampleCoverage();
   void record(Stage stage);
   std::optional<Termination> shouldStop(int iterations) const;
+  // Whether LoopConfig::gainless_distance_m has been driven since the last gain of
+  // gainless_min_gain (or since the relocation it caused).
+  bool drivenWithoutGain() const {
+    return config.loop.gainless_distance_m > 0.0 &&
+           result.distance_m - gainless_mark_m >= config.loop.gainless_distance_m;
+  }
   void startup();
   // Drives the driver's path for at most max_time_s of simulated time.
   Drive drive(Stage stage, double max_time_s);
@@ -95,6 +104,11 @@ struct Explorer::Impl {
   double next_coverage_t = 0.0;
   double last_gain_t = 0.0;
   double best_observed = -1.0;
+  // The distance rule (LoopConfig::gainless_distance_m): observed coverage and distance at the
+  // last gain, and whether the robot has been relocated since.
+  double gainless_mark_observed = -1.0;
+  double gainless_mark_m = 0.0;
+  bool gainless_relocated = false;
   double scan_ms = 0.0;  // since the last iteration
   int no_gain_windows = 0;
   int root_node = -1;  // the global node of the last local graph's root

@@ -337,8 +337,17 @@ ExploreResult Explorer::run(const Hooks& hooks) {
   bool escape = false;  // the next global iteration was started by the watchdog
   while (!(end = s.shouldStop(iterations))) {
     const double timeout = s.config.loop.progress_timeout_s;
-    if (stage == Stage::kLocal && timeout > 0.0 &&
-        s.t - std::max(s.last_gain_t, watchdog_from) >= timeout) {
+    if (stage == Stage::kLocal && !s.gainless_relocated && s.drivenWithoutGain()) {
+      // Driven far without gain: leave for the global stage as the watchdog does, and count the
+      // distance again from here; as far again without gain ends the run (shouldStop).
+      stage = Stage::kGlobal;
+      watchdog_from = s.t;
+      escape = true;
+      s.gainless_relocated = true;
+      s.gainless_mark_m = s.result.distance_m;
+      ++s.result.gainless_relocations;
+    } else if (stage == Stage::kLocal && timeout > 0.0 &&
+               s.t - std::max(s.last_gain_t, watchdog_from) >= timeout) {
       stage = Stage::kGlobal;
       watchdog_from = s.t;
       escape = true;

@@ -260,7 +260,11 @@ Command addExploreCommand(CLI::App& app) {
     std::printf("coverage:     observed %.2f %%, floor %.2f %%, graph reach %.2f %%, %.1f m^3\n",
                 100.0 * r.coverage.observedFraction(), 100.0 * r.coverage.floorFraction(),
                 100.0 * r.graph_reach, r.coverage.explored_volume_m3);
-    std::printf("robot:        %.1f m driven, %zu collisions\n", r.distance_m, r.collisions.size());
+    std::printf("robot:        %.1f m driven, %zu collisions", r.distance_m, r.collisions.size());
+    if (!r.scan_hole_refusals.empty()) {
+      std::printf(", %zu refusals at holes of the scan", r.scan_hole_refusals.size());
+    }
+    std::printf("\n");
     std::printf("wall:         %.1f s (%.1fx real time)\n", r.wall_s,
                 r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0.0);
     std::printf("wrote:        %s\n", out.string().c_str());

@@ -84,6 +84,15 @@ Command addWorldCommand(CLI::App& app) {
     std::printf("start:            x %.2f  y %.2f  yaw %.3f  ground z %.2f (%s)\n", truth.start().x,
                 truth.start().y, truth.start().yaw, floor.start_ground_z,
                 floor.start_ground_source.c_str());
+    if (const auto& f = truth.scanFloor()) {
+      const double cell = truth.resolution() * truth.resolution();
+      std::printf(
+          "scan floor:       from z %.2f: %zu floor columns, %zu set to their local "
+          "median, %zu kept; holes: %.2f m^2 filled, %.2f m^2 left\n",
+          f->reference_z, f->floor_columns, f->smoothed_columns, f->kept_columns,
+          static_cast<double>(f->hole_columns_filled) * cell,
+          static_cast<double>(f->hole_columns_left) * cell);
+    }
     std::printf("reachable floor:  %.2f m^2 (%zu cells)\n", floor.reachable_area_m2,
                 floor.reachable_cells);
     std::printf("time (ms):        load %.0f, flood fill %.0f\n", ms(t0, t1), ms(t1, t2));

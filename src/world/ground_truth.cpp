@@ -1,5 +1,7 @@
 #include "gg/world/ground_truth.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -62,9 +64,32 @@ const char* toString(UnknownCells u) {
   return "invalid";
 }
 
+bool GroundTruth::scanHoleNear(double x, double y, double radius) const {
+  if (!scan_floor_ || scan_floor_->hole_left.empty()) return false;
+  const double res = grid_.resolution();
+  const Vec3 lo = grid_.bounds().min;
+  const int nx = grid_.dims().x(), ny = grid_.dims().y();
+  const int i0 = static_cast<int>(std::floor((x - radius - lo.x()) / res));
+  const int i1 = static_cast<int>(std::floor((x + radius - lo.x()) / res));
+  const int j0 = static_cast<int>(std::floor((y - radius - lo.y()) / res));
+  const int j1 = static_cast<int>(std::floor((y + radius - lo.y()) / res));
+  for (int j = std::max(0, j0); j <= std::min(ny - 1, j1); ++j) {
+    for (int i = std::max(0, i0); i <= std::min(nx - 1, i1); ++i) {
+      if (!scan_floor_->hole_left[static_cast<std::size_t>(j) * nx + i]) continue;
+      // The disc overlaps the column's square.
+      const double cx = lo.x() + i * res, cy = lo.y() + j * res;
+      const double ex = std::max({cx - x, 0.0, x - (cx + res)});
+      const double ey = std::max({cy - y, 0.0, y - (cy + res)});
+      if (ex * ex + ey * ey < radius * radius) return true;
+    }
+  }
+  return false;
+}
+
 GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unknown,
                                   const std::string& name, const Pose2& start,
-                                  std::optional<double> start_probe_z) {
+                                  std::optional<double> start_probe_z,
+                                  const ScanFloorConfig& floor) {
   if (tree.size() == 0) throw InputError(name + ": the octree is empty");
   double x0, y0, z0, x1, y1, z1;
   tree.getMetricMin(x0, y0, z0);
@@ -99,8 +124,21 @@ GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unkn
       }
     }
   }
+  ScanFloorConfig::Model model = floor.model;
+  if (model == ScanFloorConfig::Model::kAuto) {
+    bool any_free = false;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end && !any_free; ++it) {
+      any_free = !tree.isNodeOccupied(*it);
+    }
+    model = any_free ? ScanFloorConfig::Model::kScan : ScanFloorConfig::Model::kNone;
+  }
+  std::optional<ScanFloorReport> report;
+  if (model == ScanFloorConfig::Model::kScan) {
+    report = applyScanFloor(grid, start, start_probe_z, floor);
+  }
   GroundTruth truth(name, std::move(grid), start, start_probe_z);
   truth.setUnknownCells(unknown);
+  if (report) truth.setScanFloor(std::move(*report));
   return truth;
 }
 

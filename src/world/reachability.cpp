@@ -116,23 +116,6 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
   }
   out.start_ground_z = start_ground;
 
-  // Picture classes at the start's level.
-  const double z_obst_lo = start_ground + robot.max_step + 0.5 * res;
-  const double z_obst_hi = start_ground + robot.sensor_height;
-  for (int j = 0; j < out.ny; ++j) {
-    for (int i = 0; i < out.nx; ++i) {
-      const double g = search.columnGround(i, j, start_ground);
-      bool obstacle = g == std::numeric_limits<double>::infinity();
-      for (int k = grid.globalIndex(Vec3(0, 0, z_obst_lo)).z() - grid.origin().z();
-           !obstacle && k <= grid.globalIndex(Vec3(0, 0, z_obst_hi)).z() - grid.origin().z(); ++k) {
-        obstacle = search.solid(grid.atOr(Index3(i, j, k), CellState::kFree));
-      }
-      out.columns[out.index(i, j)] = obstacle        ? FloorAnalysis::Column::kObstacle
-                                     : std::isnan(g) ? FloorAnalysis::Column::kNoFloor
-                                                     : FloorAnalysis::Column::kFloor;
-    }
-  }
-
   std::deque<std::pair<int, int>> queue;
   out.reachable[out.index(si, sj)] = 1;
   out.ground[out.index(si, sj)] = g0;
@@ -153,6 +136,25 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       out.reachable[id] = 1;
       out.ground[id] = ng;
       queue.emplace_back(ni, nj);
+    }
+  }
+  // Picture classes: at each reachable column's own ground (a sloped field or a ramp), elsewhere
+  // at the start's level.
+  for (int j = 0; j < out.ny; ++j) {
+    for (int i = 0; i < out.nx; ++i) {
+      const std::size_t id = out.index(i, j);
+      const double level = out.reachable[id] ? out.ground[id] : start_ground;
+      const double g = search.columnGround(i, j, level);
+      bool obstacle = g == std::numeric_limits<double>::infinity();
+      const double z_lo = level + robot.max_step + 0.5 * res;
+      const double z_hi = level + robot.sensor_height;
+      for (int k = grid.globalIndex(Vec3(0, 0, z_lo)).z() - grid.origin().z();
+           !obstacle && k <= grid.globalIndex(Vec3(0, 0, z_hi)).z() - grid.origin().z(); ++k) {
+        obstacle = search.solid(grid.atOr(Index3(i, j, k), CellState::kFree));
+      }
+      out.columns[id] = obstacle        ? FloorAnalysis::Column::kObstacle
+                        : std::isnan(g) ? FloorAnalysis::Column::kNoFloor
+                                        : FloorAnalysis::Column::kFloor;
     }
   }
   for (std::uint8_t r : out.reachable) out.reachable_cells += r;

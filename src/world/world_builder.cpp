@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace gg::world {
 namespace {
@@ -185,7 +187,35 @@ GroundTruth buildWorld(const WorldSpec& spec) {
       });
     }
   }
-  return GroundTruth(spec.name, std::move(grid), spec.start, spec.start_probe_z.value_or(f + 0.75));
+  double start_rise = 0.0;
+  if (!spec.terrain.flat()) {
+    // Every column is raised by the terrain's height there, in whole cells: the floor and what
+    // stands on it follow the ground.
+    const TerrainHeight height(spec.terrain, lo, hi - lo);
+    const double res = grid.resolution();
+    const Index3& d = grid.dims();
+    std::vector<std::uint8_t> column(static_cast<std::size_t>(d.z()));
+    for (int j = 0; j < d.y(); ++j) {
+      for (int i = 0; i < d.x(); ++i) {
+        const Vec3 c = grid.cellCenter(Index3(i, j, 0));
+        const int shift = static_cast<int>(std::lround(height(c.x(), c.y()) / res));
+        if (shift == 0) continue;
+        for (int k = 0; k < d.z(); ++k) column[k] = static_cast<std::uint8_t>(grid.at({i, j, k}));
+        for (int k = 0; k < d.z(); ++k) {
+          const int from = k - shift;
+          grid.set({i, j, k}, from >= 0 && from < d.z() ? static_cast<CellState>(column[from])
+                                                        : CellState::kFree);
+        }
+      }
+    }
+    const auto s = grid.localIndex(Vec3(spec.start.x, spec.start.y, f));
+    if (s) {
+      const Vec3 c = grid.cellCenter(*s);
+      start_rise = std::lround(height(c.x(), c.y()) / res) * res;
+    }
+  }
+  return GroundTruth(spec.name, std::move(grid), spec.start,
+                     spec.start_probe_z.value_or(f + start_rise + 0.75));
 }
 
 }  // namespace gg::world

@@ -30,6 +30,22 @@ void WorldSpec::validate() const {
   if (start_probe_z) c.finite("start.probe_z", *start_probe_z);
   c.finite("floor.height", floor_height);
   c.positive("floor.thickness", floor_thickness);
+  c.require(terrain.slope.allFinite() && terrain.slope.cwiseAbs().maxCoeff() <= 0.5,
+            "floor.slope must be finite rise per metre within [-0.5, 0.5]");
+  c.inRange("floor.noise.amplitude", terrain.noise_amplitude, 0.0, 1.0);
+  c.inRange("floor.noise.spacing", terrain.noise_spacing, 0.05, 100.0);
+  if (!terrain.flat() && bounds.min.allFinite() && bounds.max.allFinite()) {
+    // The raised world must stay inside the box: the terrain's extremes over the bounds.
+    const Vec2 lo = bounds.min.head<2>(), ext = bounds.max.head<2>() - lo;
+    const double rise = std::max(0.0, terrain.slope.x()) * ext.x() +
+                        std::max(0.0, terrain.slope.y()) * ext.y() + terrain.noise_amplitude;
+    const double fall = std::min(0.0, terrain.slope.x()) * ext.x() +
+                        std::min(0.0, terrain.slope.y()) * ext.y() - terrain.noise_amplitude;
+    c.require(floor_height + fall - floor_thickness >= bounds.min.z(),
+              "the terrain's lowest floor lies below bounds.min.z");
+    c.require(floor_height + rise + 0.75 < bounds.max.z(),
+              "the terrain's highest floor plus 0.75 m lies above bounds.max.z");
+  }
   c.throwIfAny();
   for (std::size_t i = 0; i < walls.size(); ++i) {
     ConfigChecker w("world." + at("walls", i));

@@ -236,7 +236,7 @@ namespace {
 TEST(ExploreConfigs, EveryShippedConfigLoads) {
   const std::string dir = std::string(GG_CONFIGS_DIR) + "/explore/";
   for (const char* name : {"railing_room", "railing_alcove", "railing_hall", "indoor_corridors",
-                           "office", "narrow_passage", "geb079"}) {
+                           "office", "narrow_passage", "outdoor", "geb079"}) {
     SCOPED_TRACE(name);
     const config::ExploreFile f = config::loadExploreFile(dir + name + ".yaml");
     EXPECT_FALSE(f.world.empty());
@@ -289,6 +289,33 @@ TEST(Explorer, TheWatchdogRelocatesTheRobotWhenCoverageStopsGrowing) {
   // Off, it never fires.
   l.config.loop.progress_timeout_s = 0.0;
   EXPECT_EQ(Explorer(l.truth, l.config).run().watchdog_relocations, 0);
+}
+
+TEST(Explorer, DrivingFarWithoutGainRelocatesOnceThenEndsTheRun) {
+  // No gain counts (each is below the 50 % asked for), so after 3 m driven the robot is sent
+  // to the global stage, and after 3 m more the run ends, naming the rule.
+  Loaded l = load(gain::GainMethod::kUnknown);
+  l.config.loop.gainless_distance_m = 3.0;
+  l.config.loop.gainless_min_gain = 0.5;
+  l.config.loop.progress_timeout_s = 0.0;
+  const ExploreResult r = Explorer(l.truth, l.config).run();
+  EXPECT_EQ(r.termination, Termination::kDrivenWithoutGain);
+  EXPECT_STREQ(toString(r.termination), "driven_without_gain");
+  EXPECT_EQ(r.gainless_relocations, 1);
+  // The rule is checked between iterations, so the relocation's drive ends before it can.
+  EXPECT_GE(r.distance_m, 6.0) << r.distance_m;
+  EXPECT_LT(r.distance_m, 30.0) << r.distance_m;
+  EXPECT_TRUE(r.collisions.empty());
+  // With the shipped rule the same world explores out without it firing.
+  l.config.loop.gainless_distance_m = LoopConfig().gainless_distance_m;
+  l.config.loop.gainless_min_gain = LoopConfig().gainless_min_gain;
+  const ExploreResult shipped = Explorer(l.truth, l.config).run();
+  EXPECT_EQ(shipped.gainless_relocations, 0);
+  EXPECT_NE(shipped.termination, Termination::kDrivenWithoutGain);
+  // Off, it never fires.
+  l.config.loop.gainless_distance_m = 0.0;
+  l.config.loop.gainless_min_gain = 0.5;
+  EXPECT_EQ(Explorer(l.truth, l.config).run().gainless_relocations, 0);
 }
 
 }  // namespace

@@ -91,6 +91,14 @@ struct LoopConfig {
   double max_sim_time_s = 3600.0;
   double stall_time_s = 300.0;
   double stall_min_gain = 1e-4;
+  /// The stall rule in distance: when the robot has driven this far (m) while observed coverage
+  /// grew by no more than gainless_min_gain (a fraction), the local stage's goal is abandoned and
+  /// the global stage relocates the robot (`gainless_relocations`); when it then drives as far
+  /// again without that gain, the run ends (`driven_without_gain`). A robot shuttling in a
+  /// passage gains a little now and then, which the time rule's 1e-4 never stops (a scanned
+  /// courtyard: 1,132 m back and forth, 25 % observed after 900 s). 0 disables it.
+  double gainless_distance_m = 200.0;
+  double gainless_min_gain = 0.002;
   /// Drive back to the start when no candidate is left (DSVP's "return home").
   bool return_home = false;
   /// Wall-clock safety limit of one local planning iteration.

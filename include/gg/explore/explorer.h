@@ -33,7 +33,9 @@ enum class Termination {
   kIterationCap,  ///< LoopConfig::max_iterations.
   kSimTimeCap,    ///< LoopConfig::max_sim_time_s.
   kStalled,       ///< No observed-coverage gain for LoopConfig::stall_time_s.
-  kInterrupted,   ///< The caller's stop flag (SIGINT / SIGTERM in the tool).
+  /// LoopConfig::gainless_distance_m driven twice without gain, a relocation between.
+  kDrivenWithoutGain,
+  kInterrupted,  ///< The caller's stop flag (SIGINT / SIGTERM in the tool).
 };
 const char* toString(Termination t);
 
@@ -143,9 +145,14 @@ struct ExploreResult {
   int planner_time_limits = 0;  ///< Iterations whose solve() hit the wall-clock safety limit.
   /// Times the watchdog (LoopConfig::progress_timeout_s) sent the robot to the global stage.
   int watchdog_relocations = 0;
+  /// Relocations after LoopConfig::gainless_distance_m driven without gain.
+  int gainless_relocations = 0;
   /// Times the robot stopped because its map showed an obstacle on the path ahead.
   int obstacle_stops = 0;
   std::vector<CollisionEvent> collisions;
+  /// Ground-truth refusals at holes of a scanned floor, not collisions (the scan never saw the
+  /// floor there): reason "unobserved floor", or a drop at a hole the floor model left.
+  std::vector<CollisionEvent> scan_hole_refusals;
   /// Every frontier cluster given up, in order.
   std::vector<GivenUpFrontier> given_up_frontiers;
   /// Frontiers the robot's map still held at the end (known, not given up).

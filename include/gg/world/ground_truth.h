@@ -8,6 +8,7 @@
 
 #include "gg/common/types.h"
 #include "gg/world/dense_grid.h"
+#include "gg/world/scan_floor.h"
 
 namespace octomap {
 class OcTree;
@@ -53,6 +54,13 @@ class GroundTruth {
   /// What the grid's kUnknown cells mean (kOpaque unless set).
   UnknownCells unknownCells() const { return unknown_cells_; }
   void setUnknownCells(UnknownCells u) { unknown_cells_ = u; }
+  /// What the scan floor model did (groundTruthFromOctree), or nullopt when it did not run.
+  const std::optional<ScanFloorReport>& scanFloor() const { return scan_floor_; }
+  void setScanFloor(ScanFloorReport r) { scan_floor_ = std::move(r); }
+  /// Whether the robot standing at (x, y) would have a hole of the scan that the floor model left
+  /// (ScanFloorReport::hole_left) under its footprint disc of the given radius: a ground-truth
+  /// refusal there is the scan's hole, not a collision. False without the model.
+  bool scanHoleNear(double x, double y, double radius) const;
   double resolution() const { return grid_.resolution(); }
   Aabb bounds() const { return grid_.bounds(); }
 
@@ -74,15 +82,19 @@ class GroundTruth {
   Pose2 start_;
   std::optional<double> start_probe_z_;
   UnknownCells unknown_cells_ = UnknownCells::kOpaque;
+  std::optional<ScanFloorReport> scan_floor_;
 };
 
 /// Converts an OctoMap octree into a ground truth; pruned leaves are expanded into grid cells.
 /// Never-observed cells stay kUnknown (kUnobserved, kOpaque) or become free (kFree); the ground
-/// truth records the policy for the LiDAR and the flood fill.
-/// @throws InputError when the tree is empty.
+/// truth records the policy for the LiDAR and the flood fill. The floor model (`floor`, kAuto =
+/// kScan for a tree that holds free cells, i.e. a scan) then reads the scan's floor
+/// (applyScanFloor) and its report is kept (GroundTruth::scanFloor).
+/// @throws InputError when the tree is empty; ConfigError from applyScanFloor.
 GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unknown,
                                   const std::string& name, const Pose2& start,
-                                  std::optional<double> start_probe_z);
+                                  std::optional<double> start_probe_z,
+                                  const ScanFloorConfig& floor = ScanFloorConfig());
 
 }  // namespace gg::world
 

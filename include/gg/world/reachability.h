@@ -15,7 +15,8 @@ namespace gg::world {
 struct FloorAnalysis {
   int nx = 0;  ///< Columns along x (the grid's x dimension).
   int ny = 0;  ///< Columns along y.
-  /// What a column shows at the start's level, for pictures.
+  /// What a column shows, for pictures: at its own ground where reachable, else at the start's
+  /// level.
   enum class Column : std::uint8_t { kNoFloor = 0, kFloor = 1, kObstacle = 2 };
   std::vector<Column> columns;
   /// Ground height under the robot at reachable columns; NaN elsewhere.

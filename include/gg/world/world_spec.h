@@ -7,6 +7,8 @@
 
 #include "gg/common/types.h"
 #include "gg/world/ground_truth.h"
+#include "gg/world/scan_floor.h"
+#include "gg/world/terrain.h"
 
 namespace gg::world {
 
@@ -94,6 +96,7 @@ struct WorldSpec {
   std::optional<double> start_probe_z;
   double floor_height = 0.0;
   double floor_thickness = 0.2;
+  TerrainSpec terrain;  ///< Slope and noise of the ground (flat by default).
   /// Ground truth from a file (.bt/.ot/.stl/.obj/.ply) instead of, or below, the primitives.
   std::string source_file;
   /// For octree files: what never-observed cells are (`source.unknown`: unobserved, occupied =
@@ -101,6 +104,8 @@ struct WorldSpec {
   /// any free cell, such as ground_truth.bt. See world::UnknownCells.
   std::optional<UnknownCells> source_unknown;
   bool source_solid = false;  ///< For meshes: fill closed volumes.
+  /// For octree files: the scan floor model (`source.floor`); see applyScanFloor.
+  ScanFloorConfig source_floor;
   bool has_floor = true;
   std::vector<WallSpec> walls;
   std::vector<BoxSpec> boxes;
