@@ -237,6 +237,10 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
              !spec.shrubs.empty() || !spec.steps.empty() || !spec.ditches.empty() ||
              !spec.ramps.empty() || !spec.cylinders.empty()) {
     throw ConfigError(path + ": a world with a source file cannot also list primitives");
+  } else if (!spec.terrain.flat()) {
+    throw ConfigError(path +
+                      ": a world with a source file cannot also have floor.slope or "
+                      "floor.noise (the file brings its own ground)");
   }
   return spec;
 }

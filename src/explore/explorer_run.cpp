@@ -158,7 +158,9 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
   // No frontier left anywhere and no coverage gain for a watchdog period: explored out. A
-  // watchdog escape always meets the second condition (the watchdog fires on it, at this t).
+  // watchdog escape always meets the second condition (the watchdog fires on it, at this t); an
+  // escape of the distance rule need not (a gain below its 0.2 % may be recent): it relocates,
+  // and the rule ends the run when the robot drives as far again without gain.
   const bool explored_out = config.loop.end_without_frontiers && frontiers.size() == 0 &&
                             t - last_gain_t >= config.loop.progress_timeout_s;
   std::optional<std::pair<Candidate, std::vector<int>>> relocation;

@@ -88,10 +88,12 @@ Command addWorldCommand(CLI::App& app) {
       const double cell = truth.resolution() * truth.resolution();
       std::printf(
           "scan floor:       from z %.2f: %zu floor columns, %zu set to their local "
-          "median, %zu kept; holes: %.2f m^2 filled, %.2f m^2 left\n",
+          "median, %zu kept; holes: %.2f m^2 filled, %.2f m^2 left (never observed); "
+          "drops the scan saw: %.2f m^2\n",
           f->reference_z, f->floor_columns, f->smoothed_columns, f->kept_columns,
           static_cast<double>(f->hole_columns_filled) * cell,
-          static_cast<double>(f->hole_columns_left) * cell);
+          static_cast<double>(f->hole_columns_left) * cell,
+          static_cast<double>(f->drop_columns) * cell);
     }
     std::printf("reachable floor:  %.2f m^2 (%zu cells)\n", floor.reachable_area_m2,
                 floor.reachable_cells);

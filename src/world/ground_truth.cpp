@@ -95,9 +95,11 @@ GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unkn
   tree.getMetricMin(x0, y0, z0);
   tree.getMetricMax(x1, y1, z1);
   const double res = tree.getResolution();
-  // One spare cell on every side keeps rays that leave the known volume inside the grid.
+  // One spare cell on every side keeps rays that leave the known volume inside the grid. The
+  // never-observed cells stay kUnknown until the floor model has told holes the scan never saw
+  // into from drops it saw; with UnknownCells::kFree they become free after it.
   DenseGrid grid(res, Vec3(x0 - res, y0 - res, z0 - res), Vec3(x1 + res, y1 + res, z1 + res),
-                 unknown == UnknownCells::kFree ? CellState::kFree : CellState::kUnknown);
+                 CellState::kUnknown);
   const Index3& d = grid.dims();
   // The spare border is not observed: it is empty so that rays and the flood fill end cleanly.
   for (int k = 0; k < d.z(); ++k) {
@@ -135,6 +137,17 @@ GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unkn
   std::optional<ScanFloorReport> report;
   if (model == ScanFloorConfig::Model::kScan) {
     report = applyScanFloor(grid, start, start_probe_z, floor);
+  }
+  if (unknown == UnknownCells::kFree) {
+    for (int k = 0; k < d.z(); ++k) {
+      for (int j = 0; j < d.y(); ++j) {
+        for (int i = 0; i < d.x(); ++i) {
+          if (grid.at(Index3(i, j, k)) == CellState::kUnknown) {
+            grid.set(Index3(i, j, k), CellState::kFree);
+          }
+        }
+      }
+    }
   }
   GroundTruth truth(name, std::move(grid), start, start_probe_z);
   truth.setUnknownCells(unknown);

@@ -50,6 +50,19 @@ class ColumnReader {
     return std::numeric_limits<double>::quiet_NaN();
   }
 
+  // Whether the same range of the column holds a never-observed cell: a hole the scan did not
+  // see into, not a drop it saw down into.
+  bool unobserved(int i, int j, double level) const {
+    const int khi =
+        static_cast<int>(std::floor((level + band_) / res_ + 1e-9)) - 1 - grid_.origin().z();
+    const int klo =
+        static_cast<int>(std::ceil((level - 2.0 * band_) / res_ - 1e-9)) - 1 - grid_.origin().z();
+    for (int k = khi; k >= klo; --k) {
+      if (grid_.atOr(Index3(i, j, k), CellState::kFree) == CellState::kUnknown) return true;
+    }
+    return false;
+  }
+
  private:
   const DenseGrid& grid_;
   double res_;
@@ -61,7 +74,9 @@ double startFloor(const ColumnReader& r, const DenseGrid& grid, int i, int j,
                   std::optional<double> probe_z, double noise) {
   int k0 = -1;
   if (probe_z) {
-    for (int k = std::min(r.cellBelow(*probe_z) + 1, grid.dims().z() - 1); k >= 0; --k) {
+    // From the cell that holds the probe height down, as analyzeFloor searches the start's ground.
+    const int kp = grid.globalIndex(Vec3(0.0, 0.0, *probe_z)).z() - grid.origin().z();
+    for (int k = std::min(kp, grid.dims().z() - 1); k >= 0; --k) {
       if (r.occupied(i, j, k)) {
         k0 = k;
         break;
@@ -163,10 +178,11 @@ ScanFloorReport applyScanFloor(DenseGrid& grid, const Pose2& start,
                       std::to_string(config.window_m) + " m");
   }
 
-  // Growth over the columns from the start. The growth spreads over floor before it crosses a
-  // hole (a 0-1 breadth-first order: a floor column's neighbours go to the front of the queue, a
-  // hole's to the back), so that a column is first reached, and its floor searched, from the
-  // floor nearest to it, not at a height carried across a long unobserved stretch.
+  // Growth over the columns from the start. The growth spreads over all the floor it can reach
+  // before it crosses a hole (a floor column goes to the front of the queue, a hole to the back),
+  // so that a column next to floor is reached, and its floor searched, from that floor, not at
+  // a height carried across a long unobserved stretch. Within the floor the order is last in,
+  // first out; it is fixed, so the result is deterministic.
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   std::vector<Kind> kind(n, Kind::kUnvisited);
   std::vector<double> level(n, 0.0), top(n, std::numeric_limits<double>::quiet_NaN());
@@ -266,9 +282,11 @@ ScanFloorReport applyScanFloor(DenseGrid& grid, const Pose2& start,
         fills.emplace_back(index(i, j), g);
       } else if (closed && samples.size() >= 4) {
         continue;
-      } else {
+      } else if (reader.unobserved(i, j, level[index(i, j)])) {
         report.hole_left[index(i, j)] = 1;
         ++report.hole_columns_left;
+      } else {
+        ++report.drop_columns;
       }
     }
   }

@@ -1,5 +1,7 @@
 #include "gg/world/world_spec.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "gg/common/config_checks.h"
@@ -35,12 +37,17 @@ void WorldSpec::validate() const {
   c.inRange("floor.noise.amplitude", terrain.noise_amplitude, 0.0, 1.0);
   c.inRange("floor.noise.spacing", terrain.noise_spacing, 0.05, 100.0);
   if (!terrain.flat() && bounds.min.allFinite() && bounds.max.allFinite()) {
-    // The raised world must stay inside the box: the terrain's extremes over the bounds.
+    // The raised floor must stay inside the box: the terrain's extremes over the bounds, plus
+    // the half cell its rounding may add. (What stands on it and rises above bounds.max.z is
+    // cut off there, as anywhere in a world.)
     const Vec2 lo = bounds.min.head<2>(), ext = bounds.max.head<2>() - lo;
+    const double round_up = std::isfinite(resolution) ? 0.5 * resolution : 0.0;
     const double rise = std::max(0.0, terrain.slope.x()) * ext.x() +
-                        std::max(0.0, terrain.slope.y()) * ext.y() + terrain.noise_amplitude;
+                        std::max(0.0, terrain.slope.y()) * ext.y() + terrain.noise_amplitude +
+                        round_up;
     const double fall = std::min(0.0, terrain.slope.x()) * ext.x() +
-                        std::min(0.0, terrain.slope.y()) * ext.y() - terrain.noise_amplitude;
+                        std::min(0.0, terrain.slope.y()) * ext.y() - terrain.noise_amplitude -
+                        round_up;
     c.require(floor_height + fall - floor_thickness >= bounds.min.z(),
               "the terrain's lowest floor lies below bounds.min.z");
     c.require(floor_height + rise + 0.75 < bounds.max.z(),

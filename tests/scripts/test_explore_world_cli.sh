@@ -13,7 +13,7 @@ rm -rf "$out"; mkdir -p "$out"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 for gain in graph unknown; do
   "$gg" explore --config "$src/configs/explore/$name.yaml" --gain "$gain" --seed 1 \
-    --no-pictures "${extra[@]}" --out "$out/$gain" >"$out/$gain.log" 2>&1 ||
+    --no-pictures ${extra[@]+"${extra[@]}"} --out "$out/$gain" >"$out/$gain.log" 2>&1 ||
     fail "$gain exited $?: $(tail -5 "$out/$gain.log")"
   /usr/bin/python3 - "$out/$gain/metrics.json" "$name" "$cap" "$min" <<'PY' || fail "$gain: metrics.json"
 import json, sys

@@ -25,6 +25,7 @@ struct ScanSpec {
   int noise_cells = 0;    // floor tops jitter by up to this many cells, up or down
   bool hole = false;      // 0.3 x 0.3 m without a return at (2.0-2.3, 2.0-2.3)
   bool pit = false;       // a 1.5 x 1.5 m pit, 1 m deep, seen through, at (4.0-5.5, 4.0-5.5)
+  bool patch = false;     // a 1.5 x 1.5 m patch never observed, at the pit's place
   double floor_z = 0.37;  // an odd height, on no voxel boundary of the robot's map
 };
 
@@ -48,6 +49,7 @@ octomap::OcTree makeScan(const ScanSpec& spec, unsigned seed = 7) {
       const bool wall = i < 2 || j < 2 || i >= 118 || j >= 118;
       const bool in_hole = spec.hole && x > 2.0 && x < 2.3 && y > 2.0 && y < 2.3;
       const bool in_pit = spec.pit && x > 4.0 && x < 5.5 && y > 4.0 && y < 5.5;
+      const bool in_patch = spec.patch && x > 4.0 && x < 5.5 && y > 4.0 && y < 5.5;
       const int n = jitter(rng), th = thick(rng);
       const double top = base + n * kRes;
       if (wall) {
@@ -55,6 +57,7 @@ octomap::OcTree makeScan(const ScanSpec& spec, unsigned seed = 7) {
           setCell(t, x, y, z + 0.5 * kRes, true);
         continue;
       }
+      if (in_patch) continue;  // no cell of the column observed
       if (in_pit) {
         setCell(t, x, y, base - 1.0 - 0.5 * kRes, true);
         for (double z = base - 1.0; z < base + 1.2; z += kRes)
@@ -146,9 +149,9 @@ TEST(ScanFloorTest, APitWiderThanTheLargestHoleStaysADrop) {
   const GroundTruth model = load(spec, ScanFloorConfig::Model::kScan);
   const FloorAnalysis floor = analyzeFloor(model, map::RobotConfig());
   EXPECT_FALSE(reachableAt(model, floor, 4.75, 4.75));
-  EXPECT_TRUE(model.scanHoleNear(4.75, 4.75, 0.42));
-  EXPECT_TRUE(model.scanHoleNear(3.7, 4.75, 0.42));  // the footprint reaches over the edge
-  EXPECT_FALSE(model.scanHoleNear(3.0, 3.0, 0.42));
+  // The scan saw down into it: a drop, whose refusal is a collision, not a scan hole.
+  EXPECT_FALSE(model.scanHoleNear(4.75, 4.75, 0.42));
+  EXPECT_GT(model.scanFloor()->drop_columns, 600u);
   // The pit's bottom, 1 m down, is still there.
   const auto bottom = model.grid().localIndex(Vec3(4.75, 4.75, 0.35 - 1.0 - 0.5 * kRes));
   ASSERT_TRUE(bottom.has_value());
@@ -156,6 +159,19 @@ TEST(ScanFloorTest, APitWiderThanTheLargestHoleStaysADrop) {
   // And the rest of the room is reachable around it.
   EXPECT_TRUE(reachableAt(model, floor, 5.5, 2.0));
   EXPECT_TRUE(reachableAt(model, floor, 2.0, 5.5));
+}
+
+TEST(ScanFloorTest, APatchTheScanNeverSawStaysAHoleWhoseRefusalsAreNamed) {
+  ScanSpec spec;
+  spec.patch = true;
+  for (const UnknownCells unknown : {UnknownCells::kUnobserved, UnknownCells::kFree}) {
+    const GroundTruth model = load(spec, ScanFloorConfig::Model::kScan, 0.1, unknown);
+    EXPECT_TRUE(model.scanHoleNear(4.75, 4.75, 0.42)) << toString(unknown);
+    EXPECT_TRUE(model.scanHoleNear(3.7, 4.75, 0.42)) << toString(unknown);  // over the edge
+    EXPECT_FALSE(model.scanHoleNear(3.0, 3.0, 0.42)) << toString(unknown);
+    EXPECT_GT(model.scanFloor()->hole_columns_left, 600u);
+    EXPECT_EQ(model.scanFloor()->drop_columns, 0u);
+  }
 }
 
 TEST(ScanFloorTest, FloorNoiseWithinTheToleranceIsNotAStepField) {

@@ -1,5 +1,6 @@
 // Uneven ground for open worlds (floor.slope, floor.noise): the floor and what stands on it follow
 // the terrain, the reachable floor crosses it, and bad settings name their key.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -62,10 +63,17 @@ TEST(TerrainTest, TheFloorFollowsTheSlopeAndNoiseInWholeCells) {
   const TerrainHeight other(terrain, Vec2(-6.0, -6.0), Vec2(12.0, 12.0));
   EXPECT_EQ(height(1.3, 2.7), again(1.3, 2.7));
   EXPECT_NE(height(1.3, 2.7), other(1.3, 2.7));
-  // Noise stays within its amplitude around the slope.
-  for (double x = -6.0; x <= 6.0; x += 0.37) {
-    EXPECT_LE(std::abs(height(x, 1.0) - Vec2(0.05, -0.02).dot(Vec2(x + 6.0, 7.0))), 0.08 + 1e-12);
+  // The noise is there: around the slope it spans most of its amplitude along a line, and it is
+  // continuous (bilinear): 1 cm apart, the ground differs by far less than the amplitude.
+  double lo = 1.0, hi = -1.0, jump = 0.0;
+  for (double x = -6.0; x <= 6.0; x += 0.01) {
+    const double n = height(x, 1.0) - Vec2(0.05, -0.02).dot(Vec2(x + 6.0, 7.0));
+    lo = std::min(lo, n);
+    hi = std::max(hi, n);
+    jump = std::max(jump, std::abs(height(x + 0.01, 1.0) - height(x, 1.0)));
   }
+  EXPECT_GT(hi - lo, 0.08);
+  EXPECT_LT(jump, 0.02);
 }
 
 TEST(TerrainTest, PrimitivesStandOnTheTerrainAndTheFloorIsReachableAcrossIt) {
@@ -102,6 +110,18 @@ TEST(TerrainTest, BadTerrainSettingsNameTheKey) {
   t = TerrainSpec();
   t.slope = Vec2(0.3, 0.3);  // 7.2 m of rise in a box 4 m high above the floor
   EXPECT_NE(message(field(t)).find("bounds.max.z"), std::string::npos) << message(field(t));
+  // A world from a file brings its own ground.
+  const std::filesystem::path dir0 = std::filesystem::temp_directory_path() / "gg_test_terrain";
+  std::filesystem::create_directories(dir0);
+  const std::string with_source = (dir0 / "s.yaml").string();
+  std::ofstream(with_source) << "start: {x: 2, y: 2}\nsource: {file: x.bt}\n"
+                             << "floor: {slope: [0.01, 0.0]}\n";
+  try {
+    config::loadWorldSpec(with_source);
+    ADD_FAILURE() << "a source world with a slope";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("floor.slope"), std::string::npos) << e.what();
+  }
   // In YAML: a misspelt noise key and a wrong seed type name the file and the key.
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gg_test_terrain";
   std::filesystem::create_directories(dir);

@@ -47,15 +47,19 @@ struct ScanFloorReport {
   std::size_t smoothed_columns = 0;     ///< Floor columns set to their local median.
   std::size_t kept_columns = 0;         ///< Floor columns further than the noise from it (kept).
   std::size_t hole_columns_filled = 0;  ///< Columns without a return that became floor.
-  std::size_t hole_columns_left = 0;    ///< Columns without a return left open.
-  /// Per column (x fastest, the grid's x-y layout): 1 where a hole the model left lies, so that
-  /// a ground-truth refusal there can be named a scan hole, not a collision.
+  std::size_t hole_columns_left = 0;    ///< Columns the scan never saw into, left open.
+  std::size_t drop_columns = 0;  ///< Columns without a return the scan saw down into (drops).
+  /// Per column (x fastest, the grid's x-y layout): 1 where a hole the model left lies whose
+  /// cells the scan never observed, so that a ground-truth refusal there can be named a scan
+  /// hole, not a collision. A drop the scan saw down into (observed free cells, no return) is
+  /// not a hole: a refusal there is a collision.
   std::vector<std::uint8_t> hole_left;
 };
 
 /// Applies the scan floor model to a ground-truth grid, in place.
 ///
-/// From the floor at the start, the model grows over the columns (4-connected, breadth first):
+/// From the floor at the start, the model grows over the columns (4-connected, all reachable
+/// floor before any hole is crossed, in a fixed order):
 /// each column's floor return is the top of its highest occupied cell within band_m of its
 /// neighbour's floor; a column occupied at band_m above it is an obstacle and stops the growth;
 /// a column without a return is a hole candidate, crossed at its neighbour's height. Then:
