@@ -147,11 +147,8 @@ world::GroundTruth fromFile(const std::string& path, const std::string& name,
       // A file with no free cell at all stores only obstacles (graphgain's ground_truth.bt), so
       // its unknown cells are free space; a scan's octree has free cells and its unknown cells are
       // never observed.
-      bool any_free = false;
-      for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end && !any_free; ++it) {
-        any_free = !tree->isNodeOccupied(*it);
-      }
-      unknown = any_free ? world::UnknownCells::kUnobserved : world::UnknownCells::kFree;
+      unknown =
+          world::hasFreeLeaf(*tree) ? world::UnknownCells::kUnobserved : world::UnknownCells::kFree;
     }
     return world::groundTruthFromOctree(*tree, *unknown, name, start, probe_z, floor);
   }

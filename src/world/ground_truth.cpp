@@ -86,6 +86,13 @@ bool GroundTruth::scanHoleNear(double x, double y, double radius) const {
   return false;
 }
 
+bool hasFreeLeaf(const octomap::OcTree& tree) {
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) return true;
+  }
+  return false;
+}
+
 GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unknown,
                                   const std::string& name, const Pose2& start,
                                   std::optional<double> start_probe_z,
@@ -128,11 +135,7 @@ GroundTruth groundTruthFromOctree(const octomap::OcTree& tree, UnknownCells unkn
   }
   ScanFloorConfig::Model model = floor.model;
   if (model == ScanFloorConfig::Model::kAuto) {
-    bool any_free = false;
-    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end && !any_free; ++it) {
-      any_free = !tree.isNodeOccupied(*it);
-    }
-    model = any_free ? ScanFloorConfig::Model::kScan : ScanFloorConfig::Model::kNone;
+    model = hasFreeLeaf(tree) ? ScanFloorConfig::Model::kScan : ScanFloorConfig::Model::kNone;
   }
   std::optional<ScanFloorReport> report;
   if (model == ScanFloorConfig::Model::kScan) {

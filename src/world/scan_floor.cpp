@@ -39,10 +39,7 @@ class ColumnReader {
   // (an obstacle), NaN when the range holds no return (a hole). Twice as deep below: beside a low
   // object whose top the growth stood on, the floor is found again, not taken for a hole.
   double floorReturn(int i, int j, double level) const {
-    const int khi =
-        static_cast<int>(std::floor((level + band_) / res_ + 1e-9)) - 1 - grid_.origin().z();
-    const int klo =
-        static_cast<int>(std::ceil((level - 2.0 * band_) / res_ - 1e-9)) - 1 - grid_.origin().z();
+    const auto [klo, khi] = range(level);
     if (occupied(i, j, khi + 1)) return std::numeric_limits<double>::infinity();
     for (int k = khi; k >= klo; --k) {
       if (occupied(i, j, k)) return top(k);
@@ -53,10 +50,7 @@ class ColumnReader {
   // Whether the same range of the column holds a never-observed cell: a hole the scan did not
   // see into, not a drop it saw down into.
   bool unobserved(int i, int j, double level) const {
-    const int khi =
-        static_cast<int>(std::floor((level + band_) / res_ + 1e-9)) - 1 - grid_.origin().z();
-    const int klo =
-        static_cast<int>(std::ceil((level - 2.0 * band_) / res_ - 1e-9)) - 1 - grid_.origin().z();
+    const auto [klo, khi] = range(level);
     for (int k = khi; k >= klo; --k) {
       if (grid_.atOr(Index3(i, j, k), CellState::kFree) == CellState::kUnknown) return true;
     }
@@ -64,6 +58,16 @@ class ColumnReader {
   }
 
  private:
+  // The local indices of the lowest and highest cell whose top lies from 2 x band below `level`
+  // to band above it.
+  std::pair<int, int> range(double level) const {
+    const int khi =
+        static_cast<int>(std::floor((level + band_) / res_ + 1e-9)) - 1 - grid_.origin().z();
+    const int klo =
+        static_cast<int>(std::ceil((level - 2.0 * band_) / res_ - 1e-9)) - 1 - grid_.origin().z();
+    return {klo, khi};
+  }
+
   const DenseGrid& grid_;
   double res_;
   double band_;

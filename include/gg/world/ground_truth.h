@@ -85,6 +85,11 @@ class GroundTruth {
   std::optional<ScanFloorReport> scan_floor_;
 };
 
+/// Whether the tree holds a free leaf: a scan's octree does, one that stores only obstacles
+/// (graphgain's own ground_truth.bt) does not. The `auto` choice of `source.unknown` and of
+/// `source.floor.model` both rest on it.
+bool hasFreeLeaf(const octomap::OcTree& tree);
+
 /// Converts an OctoMap octree into a ground truth; pruned leaves are expanded into grid cells.
 /// Never-observed cells stay kUnknown (kUnobserved, kOpaque) or become free (kFree); the ground
 /// truth records the policy for the LiDAR and the flood fill. The floor model (`floor`, kAuto =
