@@ -2,9 +2,10 @@
 // stock RRT using the same validity checker and motion validator, the cost split of one
 // extension attempt (sampling, nearest neighbour, motion classification), and goal mode against
 // RRT on the acceptance test's random queries (tests/planners/goal_problems.h): mean solve time
-// per query and the exact fraction. Build RelWithDebInfo or Release; never benchmark Debug
-// builds.
+// per query and the exact fraction, and the global stage's reach plan. Build RelWithDebInfo or
+// Release; never benchmark Debug builds.
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@
 #include "gg/planners/classifying_motion_validator.h"
 #include "gg/planners/exploration_goal.h"
 #include "gg/planners/exploration_rrg.h"
+#include "gg/planners/reach_planner.h"
 
 namespace {
 
@@ -176,6 +178,44 @@ BENCHMARK(BM_GoalQueries)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
+
+// The global stage's reach plan (planners::ReachPlanner, shipped settings) on the snapshot:
+// range(0) = 0 to each of the free states 5.5 m from the start found on 36 bearings (the map
+// holds a way to most), 1 to points 15 m off on the same bearings, outside what the snapshot's
+// scans observed, where a plan spends its whole attempt budget. Counters: the mean wall time
+// and attempts of one plan, and the fraction that found a way.
+void BM_ReachPlan(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const bench::MapSnapshot& s = bench::MapSnapshot::get();
+  const map::RobotConfig& robot = s.classifier->robot();
+  auto classifier = std::make_shared<map::StateClassifier>(*s.map, robot);
+  Aabb bounds = s.truth.bounds();
+  bounds.max.z() += robot.sensor_height;
+  const bool far = state.range(0) == 1;
+  std::vector<Vec3> targets;
+  for (int k = 0; k < 36; ++k) {
+    const double a = k * 2.0 * M_PI / 36.0;
+    const Vec3 p = s.sensor + (far ? 15.0 : 5.5) * Vec3(std::cos(a), std::sin(a), 0.0);
+    if (far || classifier->classify(p).state == map::StateClass::kFree) targets.push_back(p);
+  }
+  planners::ReachPlanner planner(classifier, bounds, planners::ReachPlannerConfig(), 1);
+  double ms = 0.0, attempts = 0.0, found = 0.0, plans = 0.0;
+  for (auto _ : state) {
+    for (const Vec3& t : targets) {
+      const planners::ReachPlan r = planner.plan(s.sensor, t, 1.0, robot.max_step + 0.5);
+      ms += r.solve_ms;
+      attempts += r.attempts;
+      found += r.status == planners::ReachPlan::Status::kReached ? 1.0 : 0.0;
+      plans += 1.0;
+    }
+  }
+  state.SetLabel(far ? "unobserved, 15 m" : "observed free, 5.5 m");
+  state.counters["plans"] = static_cast<double>(targets.size());
+  state.counters["mean_plan_ms"] = ms / plans;
+  state.counters["mean_attempts"] = attempts / plans;
+  state.counters["found_fraction"] = found / plans;
+}
+BENCHMARK(BM_ReachPlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -5,7 +5,7 @@ gg_add_library(planners
           # ExplorationRRG's helpers (as OMPL's planner-family subfolders, e.g. eitstar/).
           src/support/state_adapter.cpp src/support/failure_cell_filter.cpp
           src/support/vch_pruning.cpp src/support/node_grid.cpp
-          src/support/vch_memory.cpp
+          src/support/vch_memory.cpp src/reach_planner.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
   PUBLIC_DEPS gg::map gg::ompl)
 

@@ -94,7 +94,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake)
 gg_add_library(explore
   SOURCES explore/coverage_meter.cpp explore/explore_config.cpp explore/global_graph.cpp
           explore/robot_driver.cpp explore/frontiers.cpp explore/explorer.cpp
-          explore/explorer_run.cpp explore/contact_sensing.cpp explore/frontier_target.cpp
+          explore/explorer_run.cpp explore/explorer_frontiers.cpp
+          explore/contact_sensing.cpp explore/frontier_target.cpp
           explore/relocation_attempts.cpp explore/explore_output.cpp
           explore/graph_reach_meter.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}

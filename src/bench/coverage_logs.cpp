@@ -175,6 +175,8 @@ const std::vector<MetricColumn>& metricColumns() {
       {"global_relocations", "global_relocations INTEGER"},
       {"watchdog_relocations", "watchdog_relocations INTEGER"},
       {"gainless_relocations", "gainless_relocations INTEGER"},
+      {"reach_plans", "reach_plans INTEGER"},
+      {"reach_plans_found", "reach_plans_found INTEGER"},
       {"wall.sim_speed", "sim_speed REAL"},
       {"wall.scan_ms.mean", "scan_time REAL"},
       {"wall.tree_ms.mean", "tree_time REAL"},

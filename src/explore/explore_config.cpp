@@ -17,6 +17,8 @@ void LoopConfig::validate() const {
   c.inRange("backoff_m", backoff_m, 0.0, 5.0);
   c.require(no_gain_windows >= 1, "no_gain_windows must be >= 1");
   c.nonNegative("clean_radius_m", clean_radius_m);
+  c.require(reach_attempts >= 1, "reach_attempts must be >= 1");
+  c.inRange("reach_radius_m", reach_radius_m, 0.1, 10.0);
   c.nonNegative("progress_timeout_s", progress_timeout_s);
   c.nonNegative("candidate_refresh_m", candidate_refresh_m);
   c.inRange("frontier_lattice_m", frontier_lattice_m, 0.05, 10.0);

@@ -117,6 +117,8 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   o << "  \"obstacle_stops\": " << r.obstacle_stops << ",\n";
   o << "  \"watchdog_relocations\": " << r.watchdog_relocations << ",\n";
   o << "  \"gainless_relocations\": " << r.gainless_relocations << ",\n";
+  o << "  \"reach_plans\": " << r.reach_plans << ",\n";
+  o << "  \"reach_plans_found\": " << r.reach_plans_found << ",\n";
   o << "  \"max_speed_mps\": " << num(config.loop.max_speed_mps) << ",\n";
   o << "  \"replan_period_s\": " << num(config.loop.replan_period_s) << ",\n";
   // The first 100 refused steps of a list (collisions, scan-hole refusals) as a JSON array.
@@ -126,7 +128,8 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
       const explore::CollisionEvent& c = list[i];
       o << (i ? ", " : "") << "{\"t_s\": " << num(c.t_s) << ", \"x\": " << num(c.from.x())
         << ", \"y\": " << num(c.from.y()) << ", \"to_x\": " << num(c.to.x())
-        << ", \"to_y\": " << num(c.to.y()) << ", \"reason\": " << quoted(c.reason) << "}";
+        << ", \"to_y\": " << num(c.to.y()) << ", \"reason\": " << quoted(c.reason)
+        << ", \"kind\": " << quoted(world::toString(c.kind)) << "}";
     }
     o << "],\n";
   };

@@ -59,6 +59,8 @@ const char* toString(Outcome o) {
       return "no_candidate";
     case Outcome::kFrontierApproach:
       return "frontier_approach";
+    case Outcome::kFrontierReach:
+      return "frontier_reach";
   }
   return "invalid";
 }
@@ -107,6 +109,11 @@ Explorer::Impl::Impl(const world::GroundTruth& t, const ExploreConfig& c)
   local_bounds = truth.bounds();
   local_bounds.max.z() += config.robot.sensor_height;
   local = std::make_unique<planners::LocalStage>(*map, classifier, local_bounds, local_config);
+  planners::ReachPlannerConfig reach_config;
+  reach_config.max_attempts = config.loop.reach_attempts;
+  reach_config.time_limit_s = config.loop.planner_time_limit_s;
+  reach_planner =
+      std::make_unique<planners::ReachPlanner>(classifier, local_bounds, reach_config, config.seed);
   pose.x = truth.start().x;
   pose.y = truth.start().y;
   pose.yaw = truth.start().yaw;
@@ -197,9 +204,8 @@ bool Explorer::Impl::obstacleAhead() {
 }
 
 bool Explorer::Impl::isScanHoleRefusal(const CollisionEvent& e) const {
-  const auto starts = [&e](const char* prefix) { return e.reason.rfind(prefix, 0) == 0; };
-  if (starts("unobserved floor")) return true;
-  return starts("untraversable: drop") &&
+  if (e.kind == world::RefusalKind::kUnobservedFloor) return true;
+  return e.kind == world::RefusalKind::kDrop &&
          truth.scanHoleNear(e.to.x(), e.to.y(), config.robot.footprintRadius());
 }
 
@@ -346,7 +352,7 @@ Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
       // floor (unobserved floor, or a drop where the floor model left a hole) is the scan's
       // gap, not something the robot hit: it is counted apart under its own name.
       const Vec2 refused = driver->refusedAt();
-      CollisionEvent event{t, from, refused, driver->refusalReason()};
+      CollisionEvent event{t, from, refused, driver->refusal().text, driver->refusal().kind};
       if (isScanHoleRefusal(event)) {
         result.scan_hole_refusals.push_back(std::move(event));
       } else {

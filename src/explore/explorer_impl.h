@@ -13,11 +13,13 @@
 #include "gg/explore/relocation_attempts.h"
 #include "gg/map/state_classifier.h"
 #include "gg/planners/local_stage.h"
+#include "gg/planners/reach_planner.h"
 #include "gg/sensor/simulated_lidar.h"
 
 namespace gg::explore {
 
-// The loop's state; explorer.cpp holds sensing and driving, explorer_run.cpp the stages.
+// The loop's state; explorer.cpp holds sensing and driving, explorer_run.cpp the stages,
+// explorer_frontiers.cpp what the global stage tries at a frontier before giving it up.
 struct Explorer::Impl {
   Impl(const world::GroundTruth& truth, const ExploreConfig& config);
 
@@ -72,6 +74,14 @@ struct Explorer::Impl {
   // that the robot does not see but a node of the last local graph does is driven to, once,
   // along the graph, before the global stage gives the frontiers here up; false when none.
   bool approachFrontier(IterationRecord& rec);
+  // The reach plan (LoopConfig::frontier_reach): a way to within reach_radius_m of the frontier
+  // at `f` (sensor height) planned on the robot's map (planners::ReachPlanner), merged into the
+  // global graph and driven; once per frontier. Returns whether the robot drove it.
+  bool reachFrontier(const Vec3& f, IterationRecord* rec);
+  // reachFrontier() for the frontier clusters within the clean radius of the robot, nearest
+  // first (their representative: the member nearest to the robot), before the global stage's
+  // clean gives them up; false when no way to any was found.
+  bool reachFrontiersHere(IterationRecord& rec);
   // Gives up the frontier cluster at `at` for good and records it with `reason` (unless it
   // removed no frontier and `record_if_none` is false: the global stage's clean at the robot).
   void giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none = true);
@@ -116,6 +126,9 @@ struct Explorer::Impl {
   std::optional<Vec2> relocation_frontier;
   // Frontiers (x/y) the global stage has approached (LoopConfig::frontier_approach): once each.
   std::vector<Vec2> approached_frontiers;
+  // The reach plan's planner and the frontiers (x/y) it has planned for, once each.
+  std::unique_ptr<planners::ReachPlanner> reach_planner;
+  std::vector<Vec2> reach_tried;
   // The path index of the waypoint the robot was driving to when a step was last refused.
   std::size_t blocked_index = 0;
   // Relocation attempts that ended short of or at each target.

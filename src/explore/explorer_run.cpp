@@ -154,6 +154,8 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   // has not driven to is approached first (LoopConfig::frontier_approach), at a watchdog escape
   // too (the frontier may be what the watchdog is waiting for).
   if (approachFrontier(rec)) return std::nullopt;
+  // And a frontier here that the graph could not get to is planned for once before it goes.
+  if (reachFrontiersHere(rec)) return std::nullopt;
   giveUpFrontier(sensor.head<2>(), "no_viewpoint_here", /*record_if_none=*/false);
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
@@ -222,58 +224,20 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
   if (then.drop_blocked_edges) dropBlockedEdges(path);
   if (then.give_up_candidate) graph.cleanCandidates(graph.nodes()[target.node].head<2>(), 0.1);
   if (then.give_up_frontier) {
+    // Reached and still a frontier: the graph's nearest node does not see it, and the graph
+    // may not reach one that does (a door no exploration node lined up with).
+    if (d == Drive::kReached && relocation_frontier) {
+      const Vec2 f = *relocation_frontier;
+      const std::vector<Frontiers::Frontier> list = frontiers.list();
+      const auto it = std::find_if(list.begin(), list.end(), [&](const Frontiers::Frontier& x) {
+        return (x.position.head<2>() - f).norm() < 1e-6;
+      });
+      if (it != list.end() && reachFrontier(it->position, nullptr)) return;
+    }
     giveUpFrontier(*relocation_frontier, d == Drive::kReached   ? "not_seen_from_the_graph"
                                          : d == Drive::kBlocked ? "refused_by_ground_truth"
                                                                 : "stopped_short_twice");
   }
-}
-
-bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
-  if (!config.loop.frontier_approach) return false;
-  // The local graph of the last local iteration, rooted where the robot stands (or, after a
-  // watchdog escape, near it); its shortest paths are the ones the ranker scored.
-  const ExplorationTree& tree = local->tree();
-  if (tree.nodes.empty() || tree.path_predecessor.size() != tree.nodes.size()) return false;
-  // A watchdog escape comes after a drive: the robot may stand up to a step or two from the
-  // root; it drives to the root first (the look-ahead checks that leg as any other).
-  if ((tree.nodes[tree.root].position - sensor).head<2>().norm() > map->resolution()) return false;
-  const double r2 = frontiers.cleanRadius() * frontiers.cleanRadius();
-  map->updateInner();
-  int best = -1;
-  Vec3 target = Vec3::Zero();
-  for (const Frontiers::Frontier& f : frontiers.list()) {
-    if ((f.position - sensor).head<2>().squaredNorm() > r2) continue;
-    const bool approached =
-        std::any_of(approached_frontiers.begin(), approached_frontiers.end(),
-                    [&](const Vec2& a) { return (a - f.position.head<2>()).norm() < 1e-6; });
-    if (approached || Frontiers::visible(*map, sensor, f.position)) continue;
-    for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
-      if (static_cast<int>(i) == tree.root || tree.path_predecessor[i] < 0) continue;
-      if (best >= 0 && tree.nodes[i].cost_from_root >= tree.nodes[best].cost_from_root) continue;
-      if (Frontiers::visible(*map, tree.nodes[i].position, f.position)) {
-        best = static_cast<int>(i);
-        target = f.position;
-      }
-    }
-  }
-  if (best < 0) return false;
-  approached_frontiers.push_back(target.head<2>());
-  std::vector<Vec3> path;
-  for (int v = best; v >= 0; v = tree.path_predecessor[v]) path.push_back(tree.nodes[v].position);
-  std::reverse(path.begin(), path.end());
-  rec.outcome = Outcome::kFrontierApproach;
-  rec.frontiers = frontiers.size();
-  rec.best_node = best;
-  driver->setPath(path);
-  local->adopt(path);
-  drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
-  return true;
-}
-
-void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none) {
-  const std::size_t removed = frontiers.clean(at);
-  if (removed == 0 && !record_if_none) return;
-  result.given_up_frontiers.push_back({t, at, removed, reason});
 }
 
 void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {

@@ -76,7 +76,7 @@ StepResult RobotDriver::step(RobotPose& pose, double dt, double* distance) {
   // Move along the new heading; the last bit lands on the waypoint itself.
   Vec2 next = here + advance * Vec2(std::cos(yaw), std::sin(yaw));
   if (advance >= to.norm() - 1e-9) next = target;
-  const double ground = body_.groundAt(next.x(), next.y(), pose.ground_z, &refusal_reason_);
+  const double ground = body_.groundAt(next.x(), next.y(), pose.ground_z, &refusal_);
   if (!std::isfinite(ground)) {
     refused_at_ = next;
     pose.yaw = yaw;

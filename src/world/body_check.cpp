@@ -11,7 +11,29 @@ BodyCheck::BodyCheck(const DenseGrid& grid, const map::RobotConfig& robot, Unkno
 
 BodyCheck::~BodyCheck() = default;
 
-double BodyCheck::groundAt(double x, double y, double ref_ground, std::string* why) const {
+const char* toString(RefusalKind kind) {
+  switch (kind) {
+    case RefusalKind::kNone:
+      return "none";
+    case RefusalKind::kOutsideWorld:
+      return "outside_world";
+    case RefusalKind::kDrop:
+      return "drop";
+    case RefusalKind::kStepOrWall:
+      return "step_or_wall";
+    case RefusalKind::kUnobservedFloor:
+      return "unobserved_floor";
+    case RefusalKind::kRoughTerrain:
+      return "rough_terrain";
+    case RefusalKind::kStep:
+      return "step";
+    case RefusalKind::kBodyCollision:
+      return "body_collision";
+  }
+  return "invalid";
+}
+
+double BodyCheck::groundAt(double x, double y, double ref_ground, Refusal* why) const {
   return search_->standAtPoint(x, y, ref_ground, why);
 }
 

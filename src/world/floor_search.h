@@ -13,6 +13,7 @@
 #include "gg/map/robot_config.h"
 #include "gg/world/dense_grid.h"
 #include "gg/world/ground_truth.h"
+#include "gg/world/refusal.h"
 
 namespace gg::world::detail {
 
@@ -66,7 +67,7 @@ class FloorSearch {
   // Ground of the robot standing at column (i, j) with its ground searched near ref, or NaN when
   // it cannot stand there; `why` (when given) receives the reason, so the flood fill's hot path
   // formats nothing.
-  double standAt(int i, int j, double ref, std::string* why = nullptr) const {
+  double standAt(int i, int j, double ref, Refusal* why = nullptr) const {
     return standOn(i, j, footprint_, footprint_, needed_, ref, why);
   }
 
@@ -74,11 +75,11 @@ class FloorSearch {
   // sampled at the columns whose centres lie within the footprint radius of (x, y), and the body
   // meets every column whose square the footprint disc overlaps (touching is no overlap). NaN
   // when it cannot stand there; outside the grid it never can.
-  double standAtPoint(double x, double y, double ref, std::string* why = nullptr) const {
+  double standAtPoint(double x, double y, double ref, Refusal* why = nullptr) const {
     const double zmid = grid_.bounds().min.z() + 0.5 * res_;
     const auto base = grid_.localIndex(Vec3(x, y, zmid));
     if (!base) {
-      if (why != nullptr) *why = "outside the world";
+      if (why != nullptr) *why = {RefusalKind::kOutsideWorld, "outside the world"};
       return kNo;
     }
     const double r = robot_.footprintRadius();
@@ -107,10 +108,10 @@ class FloorSearch {
   // Ground of the robot at column (i, j) with its ground searched near ref, the ground sampled
   // at the columns `ground` and the body checked over the columns `body` (offsets from (i, j)).
   double standOn(int i, int j, const Offsets& ground, const Offsets& body, std::size_t needed,
-                 double ref, std::string* why) const {
+                 double ref, Refusal* why) const {
     char buf[200];
-    const auto fail = [&](const char* text) {
-      if (why != nullptr) *why = text;
+    const auto fail = [&](RefusalKind kind, const char* text) {
+      if (why != nullptr) *why = {kind, text};
       return kNo;
     };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -118,7 +119,7 @@ class FloorSearch {
     for (const auto& [di, dj] : ground) {
       const int fi = i + di, fj = j + dj;
       if (fi < 0 || fj < 0 || fi >= grid_.dims().x() || fj >= grid_.dims().y()) {
-        return fail("the footprint reaches beyond the world's edge");
+        return fail(RefusalKind::kOutsideWorld, "the footprint reaches beyond the world's edge");
       }
       const double g = columnGround(fi, fj, ref);
       if (g == -std::numeric_limits<double>::infinity()) continue;  // unobserved: assumed level
@@ -131,7 +132,7 @@ class FloorSearch {
                                     : "untraversable: a step or wall higher than %.2f m above "
                                       "z = %.2f under the footprint at (%.2f, %.2f)",
                       robot_.max_step + tol_, ref, c.x(), c.y());
-        return fail(buf);
+        return fail(std::isnan(g) ? RefusalKind::kDrop : RefusalKind::kStepOrWall, buf);
       }
       lo = std::min(lo, g);
       hi = std::max(hi, g);
@@ -144,7 +145,7 @@ class FloorSearch {
                     "unobserved floor: only %zu of %zu footprint columns have observed ground "
                     "(need %zu)",
                     grounded, ground.size(), needed);
-      return fail(buf);
+      return fail(RefusalKind::kUnobservedFloor, buf);
     }
     if (robot_.terrainTooRough(hi - lo, tol_)) {
       if (why == nullptr) return kNo;
@@ -153,13 +154,13 @@ class FloorSearch {
                     "untraversable: the ground under the footprint spans a step of %.2f m, a "
                     "slope of %.1f deg (limits %.2f m, %.1f deg)",
                     hi - lo, slope, robot_.max_step, robot_.max_slope_deg);
-      return fail(buf);
+      return fail(RefusalKind::kRoughTerrain, buf);
     }
     if (std::abs(hi - ref) > robot_.max_step + tol_) {
       if (why == nullptr) return kNo;
       std::snprintf(buf, sizeof buf, "untraversable: a step of %.2f m (limit %.2f m)", hi - ref,
                     robot_.max_step);
-      return fail(buf);
+      return fail(RefusalKind::kStep, buf);
     }
     const double z0 = hi + robot_.ground_clearance, z1 = z0 + robot_.body_height;
     const int k0 = grid_.globalIndex(Vec3(0, 0, z0 + 1e-9)).z() - grid_.origin().z();
@@ -174,7 +175,7 @@ class FloorSearch {
                         "body collision: the body overlaps a %s cell at (%.2f, %.2f, %.2f)",
                         grid_.at(l) == CellState::kUnknown ? "never-observed (opaque)" : "solid",
                         c.x(), c.y(), c.z());
-          return fail(buf);
+          return fail(RefusalKind::kBodyCollision, buf);
         }
       }
     }

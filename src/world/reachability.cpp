@@ -76,11 +76,11 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       throw ConfigError(where.str() + " has no floor below the probe height z = " + metres(*probe));
     }
     out.start_ground_source = "the first surface below the probe height z = " + metres(*probe);
-    std::string why;
+    Refusal why;
     g0 = search.standAt(si, sj, start_ground, &why);
     if (!std::isfinite(g0)) {
       throw ConfigError(where.str() + " is not standable on the surface at z = " +
-                        metres(start_ground) + ": " + why);
+                        metres(start_ground) + ": " + why.text);
     }
   } else {
     std::string first_why;
@@ -95,12 +95,12 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       // its spare free border there), not a floor: the body must fit below the grid's top cell.
       if (surface + robot.ground_clearance + robot.body_height > b.max.z() - res) break;
       ++surfaces;
-      std::string why;
+      Refusal why;
       g0 = search.standAt(si, sj, surface, &why);
       if (std::isfinite(g0)) {
         start_ground = surface;
       } else if (first_why.empty()) {
-        first_why = why;
+        first_why = why.text;
         first_surface = surface;
       }
     }

@@ -43,9 +43,12 @@ ExploreResult sampleResult() {
   CollisionEvent c;
   c.t_s = 3.0;
   c.reason = "body overlaps a solid cell";
+  c.kind = world::RefusalKind::kBodyCollision;
   r.collisions.push_back(c);
   r.given_up_frontiers.push_back({4.0, Vec2(1.5, -2.0), 3, "not_seen_from_the_graph"});
   r.frontiers_left = 7;
+  r.reach_plans = 4;
+  r.reach_plans_found = 3;
   IterationRecord it;
   it.wall.gain_ms = 2.0;
   r.iterations.push_back(it);
@@ -75,12 +78,15 @@ TEST(ExploreOutput, MetricsJsonHasExactlyTheSchemasKeysInItsOrder) {
   const YAML::Node event = schema["properties"]["collision_events"]["items"];
   ASSERT_EQ(m["collision_events"].size(), 1u);
   EXPECT_EQ(keysOf(m["collision_events"][0]), requiredOf(event));
+  EXPECT_EQ(m["collision_events"][0]["kind"].as<std::string>(), "body_collision");
   const YAML::Node given_up = schema["properties"]["given_up_frontiers"]["items"];
   ASSERT_EQ(m["given_up_frontiers"].size(), 1u);
   EXPECT_EQ(keysOf(m["given_up_frontiers"][0]), requiredOf(given_up));
   EXPECT_EQ(m["given_up_frontiers"][0]["reason"].as<std::string>(), "not_seen_from_the_graph");
   EXPECT_EQ(m["given_up_frontiers"][0]["frontiers"].as<int>(), 3);
   EXPECT_EQ(m["frontiers_left"].as<int>(), 7);
+  EXPECT_EQ(m["reach_plans"].as<int>(), 4);
+  EXPECT_EQ(m["reach_plans_found"].as<int>(), 3);
 }
 
 TEST(ExploreOutput, AFigureThatWasNeverReachedIsNull) {

@@ -19,10 +19,17 @@ struct Loaded {
   ExploreConfig config;
 };
 
-Loaded load(gain::GainMethod method) {
-  const config::ExploreFile file = config::loadExploreFile(kRun);
+Loaded load(gain::GainMethod method, const std::string& run = kRun) {
+  const config::ExploreFile file = config::loadExploreFile(run);
   Loaded l{config::loadWorld(file.world, file.overrides), file.config};
   l.config.gain.method = method;
+  return l;
+}
+
+// The office world (24 rooms, 0.9 m doors) with its shipped exploration config.
+Loaded office(gain::GainMethod method, unsigned seed) {
+  Loaded l = load(method, std::string(GG_CONFIGS_DIR) + "/explore/office.yaml");
+  l.config.seed = seed;
   return l;
 }
 
@@ -106,12 +113,9 @@ TEST_P(ExplorerMethods, LeavesAStartRoomThroughAStandardDoorInItsCorner) {
 // gave the room's frontiers up and the run ended at 97.8 %. With it, the robot drives to the
 // local graph's node that sees the frontier, once, and explores the room.
 TEST(Explorer, AFrontierTheLocalGraphSeesIsApproachedBeforeItIsGivenUp) {
-  const config::ExploreFile file =
-      config::loadExploreFile(std::string(GG_CONFIGS_DIR) + "/explore/office.yaml");
-  const world::GroundTruth truth = config::loadWorld(file.world, file.overrides);
-  ExploreConfig c = file.config;
-  c.gain.method = gain::GainMethod::kUnknown;
-  c.seed = 3;
+  Loaded l = office(gain::GainMethod::kUnknown, 3);
+  const world::GroundTruth& truth = l.truth;
+  ExploreConfig& c = l.config;
   ASSERT_TRUE(c.loop.frontier_approach);  // the default
   const ExploreResult on = Explorer(truth, c).run();
   int approaches = 0;
@@ -121,10 +125,36 @@ TEST(Explorer, AFrontierTheLocalGraphSeesIsApproachedBeforeItIsGivenUp) {
   EXPECT_GT(approaches, 0);
   EXPECT_GE(on.coverage.observedFraction(), 0.99);
   EXPECT_TRUE(on.collisions.empty());
+  // Without the approach, and without the reach plan, which finds the way to the room as well.
   c.loop.frontier_approach = false;
+  c.loop.frontier_reach = false;
   const ExploreResult off = Explorer(truth, c).run();
   EXPECT_LT(off.coverage.observedFraction(), 0.99);
   EXPECT_EQ(off.termination, Termination::kNoCandidates);
+}
+
+// Issue #22, section 2: in the office world, seed 4, no exploration graph lined a node up with
+// the start office's 0.9 m door (0.8 m node spacing, 0.8-1.0 m extensions), and both gains
+// gave up the corridor's frontiers seen through the door and ended at 3.4 %. The reach plan
+// finds the way through the door on the robot's map, and the run explores the building.
+TEST(Explorer, AWayToAFrontierTheGraphDidNotGetToIsPlannedBeforeItIsGivenUp) {
+  Loaded l = office(gain::GainMethod::kUnknown, 4);
+  const world::GroundTruth& truth = l.truth;
+  ExploreConfig& c = l.config;
+  ASSERT_TRUE(c.loop.frontier_reach);  // the default
+  const ExploreResult on = Explorer(truth, c).run();
+  int reaches = 0;
+  for (const IterationRecord& it : on.iterations) reaches += it.outcome == Outcome::kFrontierReach;
+  EXPECT_GT(reaches, 0);
+  EXPECT_GE(on.reach_plans_found, reaches);
+  EXPECT_GE(on.reach_plans, on.reach_plans_found);
+  EXPECT_GE(on.coverage.observedFraction(), 0.99);
+  EXPECT_TRUE(on.collisions.empty());
+  c.loop.frontier_reach = false;
+  const ExploreResult off = Explorer(truth, c).run();
+  EXPECT_LT(off.coverage.observedFraction(), 0.1);
+  EXPECT_EQ(off.termination, Termination::kNoCandidates);
+  EXPECT_EQ(off.reach_plans, 0);
 }
 
 TEST(Explorer, SameConfigAndSeedGiveTheSameRun) {
@@ -180,6 +210,16 @@ TEST(Explorer, RejectsAStartOutsideTheWorldAndBadLoopSettings) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("max_speed_mps"), std::string::npos) << e.what();
   }
+  l.config.loop.max_speed_mps = 2.0;
+  l.config.loop.reach_attempts = 0;
+  l.config.loop.reach_radius_m = -1.0;
+  try {
+    Explorer e(l.truth, l.config);
+    FAIL() << "no reach attempts and a negative reach radius were accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("reach_attempts"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("reach_radius_m"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Explorer, NoFrontierLeftAndNoGainForAWatchdogPeriodEndsTheRun) {
@@ -204,6 +244,9 @@ TEST(Explorer, NoFrontierLeftAndNoGainForAWatchdogPeriodEndsTheRun) {
   c.loop.progress_timeout_s = 2.0;
   c.loop.stall_min_gain = 0.5;
   c.loop.max_sim_time_s = 600.0;
+  // Without the reach plan, which here drives to the last frontiers (three plans, all found),
+  // so that both runs end alike, with no candidate left: the rule is what this test is about.
+  c.loop.frontier_reach = false;
   const ExploreResult on = Explorer(truth, c).run();
   EXPECT_EQ(on.termination, Termination::kNoCandidates);
   ASSERT_FALSE(on.iterations.empty());

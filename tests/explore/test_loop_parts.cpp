@@ -95,6 +95,10 @@ TEST_F(RobotDriverTest, ABlockedStepIsNotTakenAndIsReported) {
   EXPECT_NEAR(pose.x, 9.7, 1e-9);
   EXPECT_TRUE(std::isfinite(driver.standableGround(pose.x, pose.y, pose.ground_z)));
   EXPECT_FALSE(std::isfinite(driver.standableGround(9.75, 5.0, pose.ground_z)));
+  // The refusal names its rule (the wall's column under the footprint rises above the step
+  // limit); the loop decides by it (a scan's hole is no collision).
+  EXPECT_EQ(driver.refusal().kind, world::RefusalKind::kStepOrWall) << driver.refusal().text;
+  EXPECT_NE(driver.refusal().text.find("a step or wall"), std::string::npos);
 }
 
 TEST(PlanningRobot, SamplesOfTheGrownBodyCoverTheSweptBody) {

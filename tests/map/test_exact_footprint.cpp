@@ -126,12 +126,12 @@ TEST(ExactFootprintTest, NoStateTheGroundTruthRefusesIsFree) {
     int free_in_door = 0, free_in_corner_door = 0, refused_by_truth = 0;
     for (double x = 4.0; x <= 6.0; x += 0.02) {
       for (double y = -3.9; y <= 4.0; y += 0.02) {
-        std::string why;
+        world::Refusal why;
         const bool accepted = !std::isnan(truth.groundAt(x, y, 0.17, &why));
         const StateResult s = classify.classifyAt(x, y, ground);
         if (!accepted) ++refused_by_truth;
         if (s.state != StateClass::kFree) continue;
-        EXPECT_TRUE(accepted) << "free at (" << x << ", " << y << ") but " << why;
+        EXPECT_TRUE(accepted) << "free at (" << x << ", " << y << ") but " << why.text;
         if (std::abs(x - 5.0) < 0.1 && y > -2.2 && y < -1.3) ++free_in_door;
         if (std::abs(x - 5.0) < 0.1 && y > 3.1) ++free_in_corner_door;
         // Nothing in the 0.5 m gap.

@@ -67,8 +67,9 @@ TEST(DropEvidenceTest, TheRaysFindThePitRimThatTheVoxelsHide) {
   // voxel [4.8, 5.1) holds floor), the terrain evidence finds the drop.
   for (const double y : {-1.0, 0.3, 1.5}) {
     const double x = 5.0 - r + 0.08;
-    std::string why;
+    world::Refusal why;
     EXPECT_TRUE(std::isnan(truth.groundAt(x, y, 0.17, &why))) << y;
+    EXPECT_EQ(why.kind, world::RefusalKind::kDrop) << why.text;
     EXPECT_EQ(classify_without.classifyAt(x, y, ground).state, StateClass::kFree) << y;
     const StateResult s = classify_with.classifyAt(x, y, ground);
     EXPECT_EQ(s.state, StateClass::kOccupied) << y;
@@ -198,13 +199,13 @@ TEST(BodyEvidenceTest, TheReturnsShowTheJambsThatTheVoxelsLose) {
   int refused_by_truth = 0, missed_without = 0;
   for (double x = 3.3; x <= 4.7; x += 0.02) {
     for (double y = -0.9; y <= 1.2; y += 0.02) {
-      std::string why;
+      world::Refusal why;
       if (!std::isnan(truth.groundAt(x, y, 0.17, &why))) continue;
-      if (why.find("body collision") == std::string::npos) continue;
+      if (why.kind != world::RefusalKind::kBodyCollision) continue;
       ++refused_by_truth;
       if (classify_without.classifyAt(x, y, ground).state == StateClass::kFree) ++missed_without;
       const StateResult s = classify_with.classifyAt(x, y, ground);
-      EXPECT_EQ(s.state, StateClass::kOccupied) << x << " " << y << ": " << why;
+      EXPECT_EQ(s.state, StateClass::kOccupied) << x << " " << y << ": " << why.text;
     }
   }
   EXPECT_GT(refused_by_truth, 400);

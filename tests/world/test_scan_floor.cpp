@@ -12,6 +12,7 @@
 #include "gg/common/error.h"
 #include "gg/config/world_loader.h"
 #include "gg/sensor/simulated_lidar.h"
+#include "gg/world/body_check.h"
 #include "gg/world/ground_truth.h"
 #include "gg/world/reachability.h"
 #include "gg/world/scan_floor.h"
@@ -151,6 +152,10 @@ TEST(ScanFloorTest, APitWiderThanTheLargestHoleStaysADrop) {
   EXPECT_FALSE(reachableAt(model, floor, 4.75, 4.75));
   // The scan saw down into it: a drop, whose refusal is a collision, not a scan hole.
   EXPECT_FALSE(model.scanHoleNear(4.75, 4.75, 0.42));
+  const BodyCheck body(model.grid(), map::RobotConfig(), model.unknownCells());
+  Refusal why;
+  EXPECT_TRUE(std::isnan(body.groundAt(4.75, 4.75, 0.35, &why)));
+  EXPECT_EQ(why.kind, RefusalKind::kDrop) << why.text;
   EXPECT_GT(model.scanFloor()->drop_columns, 600u);
   // The pit's bottom, 1 m down, is still there.
   const auto bottom = model.grid().localIndex(Vec3(4.75, 4.75, 0.35 - 1.0 - 0.5 * kRes));
@@ -169,6 +174,15 @@ TEST(ScanFloorTest, APatchTheScanNeverSawStaysAHoleWhoseRefusalsAreNamed) {
     EXPECT_TRUE(model.scanHoleNear(4.75, 4.75, 0.42)) << toString(unknown);
     EXPECT_TRUE(model.scanHoleNear(3.7, 4.75, 0.42)) << toString(unknown);  // over the edge
     EXPECT_FALSE(model.scanHoleNear(3.0, 3.0, 0.42)) << toString(unknown);
+    // The ground truth refuses the patch by a rule the loop counts as a scan hole, not a
+    // collision: unobserved floor where the never-observed cells stay unknown, a drop next to a
+    // named hole where they became free.
+    const BodyCheck body(model.grid(), map::RobotConfig(), model.unknownCells());
+    Refusal why;
+    EXPECT_TRUE(std::isnan(body.groundAt(4.75, 4.75, 0.35, &why))) << toString(unknown);
+    EXPECT_EQ(why.kind, unknown == UnknownCells::kUnobserved ? RefusalKind::kUnobservedFloor
+                                                             : RefusalKind::kDrop)
+        << toString(unknown) << ": " << why.text;
     EXPECT_GT(model.scanFloor()->hole_columns_left, 600u);
     EXPECT_EQ(model.scanFloor()->drop_columns, 0u);
   }

@@ -290,9 +290,10 @@ TEST(BodyCheckTest, TheBodyMayTouchAWallButNotOverlapIt) {
   };
   // The east wall's inner face is x = 10. At x = 9.7 the disc touches it: no overlap.
   EXPECT_NEAR(body.groundAt(9.7, 5.0, 0.0), 0.0, 1e-9);
-  std::string why;
+  Refusal why;
   EXPECT_TRUE(std::isnan(body.groundAt(9.71, 5.0, 0.0, &why)));
-  EXPECT_NE(why.find("body collision"), std::string::npos) << why;
+  EXPECT_EQ(why.kind, RefusalKind::kBodyCollision) << why.text;
+  EXPECT_NE(why.text.find("body collision"), std::string::npos) << why.text;
   // The floor analysis quantises the centre to its column: x = 9.7 lies in the column
   // [9.7, 9.8), whose centre's footprint holds a wall cell, so it refuses the robot 0.3 m from
   // the face; the column [9.6, 9.7) is standable, and so is 9.65 exactly.
@@ -301,8 +302,12 @@ TEST(BodyCheckTest, TheBodyMayTouchAWallButNotOverlapIt) {
   EXPECT_NEAR(body.groundAt(9.65, 5.0, 0.0), 0.0, 1e-9);
   // Outside the world, and with the ground far from the reference, it cannot stand.
   EXPECT_TRUE(std::isnan(body.groundAt(20.0, 5.0, 0.0, &why)));
-  EXPECT_EQ(why, "outside the world");
-  EXPECT_TRUE(std::isnan(body.groundAt(5.0, 5.0, 1.0)));
+  EXPECT_EQ(why.kind, RefusalKind::kOutsideWorld);
+  EXPECT_EQ(why.text, "outside the world");
+  // 1 m above the floor no column has floor within the step limit: a drop.
+  EXPECT_TRUE(std::isnan(body.groundAt(5.0, 5.0, 1.0, &why)));
+  EXPECT_EQ(why.kind, RefusalKind::kDrop) << why.text;
+  EXPECT_STREQ(toString(why.kind), "drop");
 }
 
 }  // namespace

@@ -63,6 +63,16 @@ struct LoopConfig {
   /// a room behind a corner door seen from the corridor offered Unknown Gain no viewpoint, so
   /// the run ended with the room unexplored (office world, seed 3: 97.8 %). false: no approach.
   bool frontier_approach = true;
+  /// The reach plan (docs/decisions/0016-reach-plan.md): before the global stage gives up a
+  /// frontier the graph did not get to (the clean at the robot, "not_seen_from_the_graph"), a
+  /// goal-directed plan on the robot's map (planners::ReachPlanner: the planner in goal mode,
+  /// without the exploration graph's 0.8 m node spacing) looks for a way to within
+  /// reach_radius_m of it, once per frontier, in at most reach_attempts extension attempts;
+  /// the robot drives a way found. A 0.9 m door that no exploration node happened to line up
+  /// with kept the robot in its start office (office world, seed 4: 3.4 %). false: no plan.
+  bool frontier_reach = true;
+  int reach_attempts = 4000;
+  double reach_radius_m = 1.0;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the
   /// local stage has just looked there and found nothing (DSVP "cleans" frontiers within 3 m).
   double clean_radius_m = 3.0;

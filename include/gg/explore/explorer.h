@@ -19,6 +19,7 @@
 #include "gg/planners/local_stage.h"
 #include "gg/world/ground_truth.h"
 #include "gg/world/reachability.h"
+#include "gg/world/refusal.h"
 
 namespace gg::explore {
 
@@ -49,7 +50,10 @@ enum class Outcome {
   kNoCandidate,
   /// No viewpoint after a frontier relocation reached its node: the drive to the local graph's
   /// node nearest along it that sees the frontier (LoopConfig::frontier_approach).
-  kFrontierApproach
+  kFrontierApproach,
+  /// A way to a frontier the graph did not get to, planned on the robot's map and driven
+  /// (LoopConfig::frontier_reach).
+  kFrontierReach
 };
 const char* toString(Outcome o);
 
@@ -112,7 +116,9 @@ struct CollisionEvent {
   double t_s = 0.0;
   Vec2 from = Vec2::Zero();  ///< Where the robot stood.
   Vec2 to = Vec2::Zero();    ///< Where the refused step would have taken it.
-  std::string reason;        ///< The ground truth's reason (world::BodyCheck).
+  std::string reason;        ///< The ground truth's reason in words (world::BodyCheck).
+  /// The ground truth's rule that refused the step.
+  world::RefusalKind kind = world::RefusalKind::kNone;
 };
 
 /// A frontier cluster the global stage gave up for good (Frontiers::clean), and why.
@@ -147,6 +153,8 @@ struct ExploreResult {
   int watchdog_relocations = 0;
   /// Relocations after LoopConfig::gainless_distance_m driven without gain.
   int gainless_relocations = 0;
+  /// Reach plans (LoopConfig::frontier_reach) made, and those that found a way.
+  int reach_plans = 0, reach_plans_found = 0;
   /// Times the robot stopped because its map showed an obstacle on the path ahead.
   int obstacle_stops = 0;
   std::vector<CollisionEvent> collisions;

@@ -67,9 +67,10 @@ class RobotDriver {
   /// One control step of `dt` seconds from `pose` (updated in place). `distance` grows by the
   /// distance driven.
   StepResult step(RobotPose& pose, double dt, double* distance);
-  /// Where the last kBlocked step would have taken the robot, and the ground truth's reason.
+  /// Where the last kBlocked step would have taken the robot, and the ground truth's refusal
+  /// (its rule and the reason in words).
   const Vec2& refusedAt() const { return refused_at_; }
-  const std::string& refusalReason() const { return refusal_reason_; }
+  const world::Refusal& refusal() const { return refusal_; }
   /// Turns in place by at most the turn-rate limit toward `target_yaw` (start-up turn).
   void turn(RobotPose& pose, double dt, double target_yaw) const;
 
@@ -83,7 +84,7 @@ class RobotDriver {
   LoopConfig loop_;
   world::BodyCheck body_;
   Vec2 refused_at_ = Vec2::Zero();
-  std::string refusal_reason_;
+  world::Refusal refusal_;
   std::vector<Vec3> path_;
   std::size_t next_ = 0;
 };

@@ -7,6 +7,7 @@
 #include "gg/map/robot_config.h"
 #include "gg/world/dense_grid.h"
 #include "gg/world/ground_truth.h"
+#include "gg/world/refusal.h"
 
 namespace gg::world {
 
@@ -34,8 +35,8 @@ class BodyCheck {
 
   /// The ground height of the robot standing at (x, y) with its ground searched within the step
   /// limit (plus half a cell) of `ref_ground`, or NaN when it cannot stand there; `why` (when
-  /// given) then receives the reason.
-  double groundAt(double x, double y, double ref_ground, std::string* why = nullptr) const;
+  /// given) then receives the rule that refused it and the reason in words.
+  double groundAt(double x, double y, double ref_ground, Refusal* why = nullptr) const;
 
  private:
   map::RobotConfig robot_;

@@ -1,0 +1,134 @@
+// Explorer::Impl: what the global stage tries at a frontier before it gives the frontier up
+// (the frontier approach, the reach plan), and the giving up itself.
+#include <algorithm>
+#include <limits>
+
+#include "explorer_impl.h"
+
+namespace gg::explore {
+
+bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
+  if (!config.loop.frontier_approach) return false;
+  // The local graph of the last local iteration, rooted where the robot stands (or, after a
+  // watchdog escape, near it); its shortest paths are the ones the ranker scored.
+  const ExplorationTree& tree = local->tree();
+  if (tree.nodes.empty() || tree.path_predecessor.size() != tree.nodes.size()) return false;
+  // A watchdog escape comes after a drive: the robot may stand up to a step or two from the
+  // root; it drives to the root first (the look-ahead checks that leg as any other).
+  if ((tree.nodes[tree.root].position - sensor).head<2>().norm() > map->resolution()) return false;
+  const double r2 = frontiers.cleanRadius() * frontiers.cleanRadius();
+  map->updateInner();
+  int best = -1;
+  Vec3 target = Vec3::Zero();
+  for (const Frontiers::Frontier& f : frontiers.list()) {
+    if ((f.position - sensor).head<2>().squaredNorm() > r2) continue;
+    const bool approached =
+        std::any_of(approached_frontiers.begin(), approached_frontiers.end(),
+                    [&](const Vec2& a) { return (a - f.position.head<2>()).norm() < 1e-6; });
+    if (approached || Frontiers::visible(*map, sensor, f.position)) continue;
+    for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+      if (static_cast<int>(i) == tree.root || tree.path_predecessor[i] < 0) continue;
+      if (best >= 0 && tree.nodes[i].cost_from_root >= tree.nodes[best].cost_from_root) continue;
+      if (Frontiers::visible(*map, tree.nodes[i].position, f.position)) {
+        best = static_cast<int>(i);
+        target = f.position;
+      }
+    }
+  }
+  if (best < 0) return false;
+  approached_frontiers.push_back(target.head<2>());
+  std::vector<Vec3> path;
+  for (int v = best; v >= 0; v = tree.path_predecessor[v]) path.push_back(tree.nodes[v].position);
+  std::reverse(path.begin(), path.end());
+  rec.outcome = Outcome::kFrontierApproach;
+  rec.frontiers = frontiers.size();
+  rec.best_node = best;
+  driver->setPath(path);
+  local->adopt(path);
+  drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+  return true;
+}
+
+bool Explorer::Impl::reachFrontier(const Vec3& f, IterationRecord* rec) {
+  if (!config.loop.frontier_reach) return false;
+  const double radius = config.loop.reach_radius_m;
+  const auto tried = [&](const Vec2& p) {
+    return std::any_of(reach_tried.begin(), reach_tried.end(),
+                       [&](const Vec2& q) { return (q - p).norm() <= radius; });
+  };
+  // A frontier the robot already stands by is one that no position near it shows: planning a
+  // way there would drive nowhere.
+  if ((f - sensor).head<2>().norm() <= radius + map->resolution() || tried(f.head<2>())) {
+    return false;
+  }
+  reach_tried.push_back(f.head<2>());
+  map->updateInner();  // FCL prunes its descent on inner nodes
+  ++result.reach_plans;
+  const planners::ReachPlan plan =
+      reach_planner->plan(sensor, f, radius, config.robot.max_step + 0.5);
+  if (plan.hit_time_limit) ++result.planner_time_limits;
+  if (plan.status != planners::ReachPlan::Status::kReached || plan.path.size() < 2) return false;
+  ++result.reach_plans_found;
+  // The way joins the global graph (its motions were validated like the local graph's), so
+  // later relocations and the way home can use the gap it found.
+  ExplorationTree way;
+  for (std::size_t i = 0; i < plan.path.size(); ++i) {
+    way.nodes.push_back({plan.path[i], static_cast<int>(i) - 1, 0.0});
+  }
+  const std::vector<int> ids = graph.merge(way);
+  const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
+  if (from >= 0 && from != ids.front() &&
+      classifier->classifyMotion(graph.nodes()[from], plan.path.front(), pose.yaw).state ==
+          map::StateClass::kFree) {
+    graph.link(from, ids.front());
+  }
+  if (rec != nullptr) {
+    rec->outcome = Outcome::kFrontierReach;
+    rec->frontiers = frontiers.size();
+    rec->best_node = ids.back();
+    rec->nodes = graph.nodes().size();
+    rec->edges = graph.edgeCount();
+  }
+  driver->setPath(plan.path);
+  local->adopt(plan.path);
+  drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+  return true;
+}
+
+bool Explorer::Impl::reachFrontiersHere(IterationRecord& rec) {
+  if (!config.loop.frontier_reach) return false;
+  std::vector<Frontiers::Frontier> here;
+  const double r = frontiers.cleanRadius();
+  for (const Frontiers::Frontier& f : frontiers.list()) {
+    if ((f.position - sensor).head<2>().norm() <= r) here.push_back(f);
+  }
+  // One plan per cluster, for its member nearest to the robot (ties: list order), nearest
+  // cluster first.
+  std::vector<Vec3> targets;
+  for (const std::vector<int>& cluster :
+       Frontiers::clusters(here, 1.5 * config.loop.frontier_lattice_m)) {
+    int best = cluster.front();
+    for (int i : cluster) {
+      if ((here[i].position - sensor).head<2>().squaredNorm() <
+          (here[best].position - sensor).head<2>().squaredNorm()) {
+        best = i;
+      }
+    }
+    targets.push_back(here[best].position);
+  }
+  std::stable_sort(targets.begin(), targets.end(), [&](const Vec3& a, const Vec3& b) {
+    return (a - sensor).head<2>().squaredNorm() < (b - sensor).head<2>().squaredNorm();
+  });
+  for (const Vec3& f : targets) {
+    if (reachFrontier(f, &rec)) return true;
+  }
+  return false;
+}
+
+void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none) {
+  const std::size_t removed = frontiers.clean(at);
+  if (removed == 0 && !record_if_none) return;
+  result.given_up_frontiers.push_back({t, at, removed, reason});
+}
+
+}  // namespace gg::explore
