@@ -5,6 +5,7 @@
 
 #include "gg/gain/lattice.h"
 #include "gg/gain/slab.h"
+#include "gg/map/ray_keys.h"
 
 namespace gg::gain {
 namespace {
@@ -137,15 +138,19 @@ GainValue UnknownGain::evaluate(const Vec3& v) {
                                         static_cast<octomap::key_type>(iz + kKeyOffset));
         const octomap::point3d end(static_cast<float>(cx), static_cast<float>(cy),
                                    static_cast<float>(cz));
-        if (!tree.computeRayKeys(origin, end, ray_)) continue;
-        bool blocked = false;
-        for (const octomap::OcTreeKey& k : ray_) {
-          if (k != target && stateAt(k) == CellState::kOccupied) {
-            blocked = true;
-            break;
-          }
+        // The ray's keys as computeRayKeys gives them, walked until the first occupied one.
+        const map::RayWalk walk =
+            map::walkRayKeys(tree, origin, end, [&](unsigned x, unsigned y, unsigned z) {
+              const octomap::OcTreeKey k(static_cast<octomap::key_type>(x),
+                                         static_cast<octomap::key_type>(y),
+                                         static_cast<octomap::key_type>(z));
+              return k == target || stateAt(k) != CellState::kOccupied;
+            });
+        if (walk == map::RayWalk::kOutOfRange) {
+          tree.computeRayKeys(origin, end, ray_);  // OctoMap's warning, as before
+          continue;
         }
-        if (!blocked) ++count;
+        if (walk == map::RayWalk::kEnded) ++count;
       }
     }
   }

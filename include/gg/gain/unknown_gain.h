@@ -34,9 +34,10 @@ namespace gg::gain {
 /// @par Efficiency
 /// Per viewpoint, the states of all voxels the rays can touch (the box spanned by the
 /// candidates and the viewpoint's voxel) are read once, leaf by leaf with a key-bounded leaf
-/// iterator, into a dense local array; each unknown candidate then costs one computeRayKeys
-/// into a reused KeyRay and array look-ups, stopping at the first occupied voxel. Keys outside
-/// the box (rounding in computeRayKeys) fall back to OcTree::search.
+/// iterator, into a dense local array; each unknown candidate then costs one walk of
+/// computeRayKeys' keys (map::walkRayKeys, OctoMap's DDA without a KeyRay) with array look-ups,
+/// stopping at the first occupied voxel. Keys outside the box (rounding in the DDA) fall back to
+/// OcTree::search.
 class UnknownGain final : public GainEvaluator {
  public:
   using Config = GainConfig;
