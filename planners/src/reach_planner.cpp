@@ -26,8 +26,13 @@ namespace {
 // extension toward them decides validity, so they need not be valid themselves.
 class TargetDisc : public ob::GoalSampleableRegion {
  public:
-  TargetDisc(const ob::SpaceInformationPtr& si, const Vec3& target, double radius, double max_dz)
-      : ob::GoalSampleableRegion(si), target_(target), radius_(radius), max_dz_(max_dz) {
+  TargetDisc(const ob::SpaceInformationPtr& si, const Vec3& target, double radius, double max_dz,
+             std::uint32_t seed)
+      : ob::GoalSampleableRegion(si),
+        target_(target),
+        radius_(radius),
+        max_dz_(max_dz),
+        rng_(seed) {
     // OMPL's region is satisfied strictly below its threshold; a state inside the disc has 0.
     setThreshold(1e-9);
   }
@@ -51,8 +56,6 @@ class TargetDisc : public ob::GoalSampleableRegion {
 
   unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
 
-  void seed(std::uint32_t s) { rng_.setLocalSeed(s); }
-
  private:
   Vec3 target_;
   double radius_;
@@ -75,7 +78,7 @@ class SeededSampler : public ob::RealVectorStateSampler {
 void ReachPlannerConfig::validate() const {
   ConfigChecker c("reach");
   c.require(max_attempts >= 1, "max_attempts (" + std::to_string(max_attempts) + ") must be >= 1");
-  c.nonNegative("margin_m", margin_m);
+  c.positive("margin_m", margin_m);
   c.positive("max_extension_m", max_extension_m);
   c.inRange("goal_bias", goal_bias, 0.0, 1.0);
   c.positive("time_limit_s", time_limit_s);
@@ -119,8 +122,7 @@ ReachPlan ReachPlanner::plan(const Vec3& from, const Vec3& target, double radius
   auto si = std::make_shared<ob::SpaceInformation>(space);
   installClassifier(si, classifier_);
   si->setup();
-  auto goal = std::make_shared<TargetDisc>(si, target, radius, max_dz);
-  goal->seed(stream ^ 0x5bd1e995U);
+  auto goal = std::make_shared<TargetDisc>(si, target, radius, max_dz, stream ^ 0x5bd1e995U);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(space);
   start = std::vector<double>{from.x(), from.y(), from.z()};
@@ -142,8 +144,8 @@ ReachPlan ReachPlanner::plan(const Vec3& from, const Vec3& target, double radius
       ob::timedPlannerTerminationCondition(config_.time_limit_s);
   const ob::PlannerTerminationCondition ptc([&] {
     if (attempts >= config_.max_attempts) return true;
-    ++attempts;
     timed_out = timed.eval();
+    if (!timed_out) ++attempts;
     return timed_out;
   });
   const ob::PlannerStatus status = planner.solve(ptc);
@@ -182,6 +184,11 @@ ReachPlan ReachPlanner::plan(const Vec3& from, const Vec3& target, double radius
       }
       out.path.push_back(reached);
       i = next;
+    }
+    // The planner's nodes keep the heights it sampled; the storey is checked on the ground the
+    // way's end stands on.
+    if (!out.path.empty() && std::abs(out.path.back().z() - target.z()) > max_dz) {
+      out.path.clear();
     }
     out.status = out.path.empty() ? ReachPlan::Status::kNotFound : ReachPlan::Status::kReached;
   }

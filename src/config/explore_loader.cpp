@@ -78,7 +78,7 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.progress_timeout_s = m.number("progress_timeout_s", l.progress_timeout_s);
   l.end_without_frontiers = m.boolean("end_without_frontiers", l.end_without_frontiers);
   l.frontier_approach = m.boolean("frontier_approach", l.frontier_approach);
-  l.frontier_reach = m.boolean("frontier_reach", l.frontier_reach);
+  l.reach_plan = m.boolean("reach_plan", l.reach_plan);
   l.reach_attempts = integer(m, "reach_attempts", l.reach_attempts);
   l.reach_radius_m = m.number("reach_radius_m", l.reach_radius_m);
   l.candidate_refresh_m = m.number("candidate_refresh_m", l.candidate_refresh_m);

@@ -103,7 +103,7 @@ Section loop(const explore::LoopConfig& l) {
       .real("progress_timeout_s", l.progress_timeout_s)
       .flag("end_without_frontiers", l.end_without_frontiers)
       .flag("frontier_approach", l.frontier_approach)
-      .flag("frontier_reach", l.frontier_reach)
+      .flag("reach_plan", l.reach_plan)
       .whole("reach_attempts", l.reach_attempts)
       .real("reach_radius_m", l.reach_radius_m)
       .real("candidate_refresh_m", l.candidate_refresh_m)

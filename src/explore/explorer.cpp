@@ -59,8 +59,8 @@ const char* toString(Outcome o) {
       return "no_candidate";
     case Outcome::kFrontierApproach:
       return "frontier_approach";
-    case Outcome::kFrontierReach:
-      return "frontier_reach";
+    case Outcome::kReachPlan:
+      return "reach_plan";
   }
   return "invalid";
 }

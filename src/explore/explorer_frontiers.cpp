@@ -50,7 +50,7 @@ bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
 }
 
 bool Explorer::Impl::reachFrontier(const Vec3& f, IterationRecord* rec) {
-  if (!config.loop.frontier_reach) return false;
+  if (!config.loop.reach_plan) return false;
   const double radius = config.loop.reach_radius_m;
   const auto tried = [&](const Vec2& p) {
     return std::any_of(reach_tried.begin(), reach_tried.end(),
@@ -76,14 +76,21 @@ bool Explorer::Impl::reachFrontier(const Vec3& f, IterationRecord* rec) {
     way.nodes.push_back({plan.path[i], static_cast<int>(i) - 1, 0.0});
   }
   const std::vector<int> ids = graph.merge(way);
-  const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
-  if (from >= 0 && from != ids.front() &&
-      classifier->classifyMotion(graph.nodes()[from], plan.path.front(), pose.yaw).state ==
-          map::StateClass::kFree) {
-    graph.link(from, ids.front());
+  // Its start is where the robot stands, which after a relocation need not be the last local
+  // graph's root: it is joined to the nearest other node it has a free motion to, as linkRoot
+  // joins a local graph's root.
+  if (config.loop.link_radius_m > 0.0) {
+    const int near = graph.nearestWithin(
+        plan.path.front(), config.loop.link_radius_m,
+        config.robot.max_step + 0.5 * map->resolution(), [&](int i) {
+          return std::find(ids.begin(), ids.end(), i) == ids.end() &&
+                 classifier->classifyMotion(graph.nodes()[i], plan.path.front(), pose.yaw).state ==
+                     map::StateClass::kFree;
+        });
+    if (near >= 0) graph.link(near, ids.front());
   }
   if (rec != nullptr) {
-    rec->outcome = Outcome::kFrontierReach;
+    rec->outcome = Outcome::kReachPlan;
     rec->frontiers = frontiers.size();
     rec->best_node = ids.back();
     rec->nodes = graph.nodes().size();
@@ -91,12 +98,19 @@ bool Explorer::Impl::reachFrontier(const Vec3& f, IterationRecord* rec) {
   }
   driver->setPath(plan.path);
   local->adopt(plan.path);
-  drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+  const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+  // A way that the ground truth or the updated map then shows blocked loses the blocked edges,
+  // as a global path does (afterRelocation), so that no later path takes them again.
+  if (d == Drive::kBlocked && blocked_index >= 1 && blocked_index < ids.size()) {
+    graph.removeEdge(ids[blocked_index - 1], ids[blocked_index]);
+  } else if (d == Drive::kObstacle) {
+    dropBlockedEdges(ids);
+  }
   return true;
 }
 
 bool Explorer::Impl::reachFrontiersHere(IterationRecord& rec) {
-  if (!config.loop.frontier_reach) return false;
+  if (!config.loop.reach_plan) return false;
   std::vector<Frontiers::Frontier> here;
   const double r = frontiers.cleanRadius();
   for (const Frontiers::Frontier& f : frontiers.list()) {

@@ -69,14 +69,17 @@ struct Explorer::Impl {
   void dropBlockedEdges(const std::vector<int>& path);
   // What a global drive's ending teaches (RelocationAttempts): blocked edges go, targets that
   // cannot be reached or have been looked at are given up.
-  void afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path);
+  // A reach plan there (LoopConfig::reach_plan) records its outcome in `rec`.
+  void afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path,
+                       IterationRecord& rec);
   // The frontier approach (LoopConfig::frontier_approach): a frontier within the clean radius
   // that the robot does not see but a node of the last local graph does is driven to, once,
   // along the graph, before the global stage gives the frontiers here up; false when none.
   bool approachFrontier(IterationRecord& rec);
-  // The reach plan (LoopConfig::frontier_reach): a way to within reach_radius_m of the frontier
+  // The reach plan (LoopConfig::reach_plan): a way to within reach_radius_m of the frontier
   // at `f` (sensor height) planned on the robot's map (planners::ReachPlanner), merged into the
-  // global graph and driven; once per frontier. Returns whether the robot drove it.
+  // global graph and driven; not for a frontier within reach_radius_m of one planned for before.
+  // Returns whether the robot drove it.
   bool reachFrontier(const Vec3& f, IterationRecord* rec);
   // reachFrontier() for the frontier clusters within the clean radius of the robot, nearest
   // first (their representative: the member nearest to the robot), before the global stage's

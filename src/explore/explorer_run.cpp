@@ -209,12 +209,12 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   driver->setPath(waypoints);
   local->adopt(waypoints);
   const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
-  afterRelocation(d, target, relocation->second);
+  afterRelocation(d, target, relocation->second, rec);
   return std::nullopt;
 }
 
-void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
-                                     const std::vector<int>& path) {
+void Explorer::Impl::afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path,
+                                     IterationRecord& rec) {
   const Vec2 goal =
       relocation_frontier ? *relocation_frontier : graph.nodes()[target.node].head<2>();
   const AfterRelocation then = attempts.afterDrive(d, goal, relocation_frontier.has_value());
@@ -232,7 +232,7 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target,
       const auto it = std::find_if(list.begin(), list.end(), [&](const Frontiers::Frontier& x) {
         return (x.position.head<2>() - f).norm() < 1e-6;
       });
-      if (it != list.end() && reachFrontier(it->position, nullptr)) return;
+      if (it != list.end() && reachFrontier(it->position, &rec)) return;
     }
     giveUpFrontier(*relocation_frontier, d == Drive::kReached   ? "not_seen_from_the_graph"
                                          : d == Drive::kBlocked ? "refused_by_ground_truth"

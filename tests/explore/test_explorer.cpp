@@ -127,7 +127,7 @@ TEST(Explorer, AFrontierTheLocalGraphSeesIsApproachedBeforeItIsGivenUp) {
   EXPECT_TRUE(on.collisions.empty());
   // Without the approach, and without the reach plan, which finds the way to the room as well.
   c.loop.frontier_approach = false;
-  c.loop.frontier_reach = false;
+  c.loop.reach_plan = false;
   const ExploreResult off = Explorer(truth, c).run();
   EXPECT_LT(off.coverage.observedFraction(), 0.99);
   EXPECT_EQ(off.termination, Termination::kNoCandidates);
@@ -141,16 +141,16 @@ TEST(Explorer, AWayToAFrontierTheGraphDidNotGetToIsPlannedBeforeItIsGivenUp) {
   Loaded l = office(gain::GainMethod::kUnknown, 4);
   const world::GroundTruth& truth = l.truth;
   ExploreConfig& c = l.config;
-  ASSERT_TRUE(c.loop.frontier_reach);  // the default
+  ASSERT_TRUE(c.loop.reach_plan);  // the default
   const ExploreResult on = Explorer(truth, c).run();
   int reaches = 0;
-  for (const IterationRecord& it : on.iterations) reaches += it.outcome == Outcome::kFrontierReach;
+  for (const IterationRecord& it : on.iterations) reaches += it.outcome == Outcome::kReachPlan;
   EXPECT_GT(reaches, 0);
   EXPECT_GE(on.reach_plans_found, reaches);
   EXPECT_GE(on.reach_plans, on.reach_plans_found);
   EXPECT_GE(on.coverage.observedFraction(), 0.99);
   EXPECT_TRUE(on.collisions.empty());
-  c.loop.frontier_reach = false;
+  c.loop.reach_plan = false;
   const ExploreResult off = Explorer(truth, c).run();
   EXPECT_LT(off.coverage.observedFraction(), 0.1);
   EXPECT_EQ(off.termination, Termination::kNoCandidates);
@@ -246,7 +246,7 @@ TEST(Explorer, NoFrontierLeftAndNoGainForAWatchdogPeriodEndsTheRun) {
   c.loop.max_sim_time_s = 600.0;
   // Without the reach plan, which here drives to the last frontiers (three plans, all found),
   // so that both runs end alike, with no candidate left: the rule is what this test is about.
-  c.loop.frontier_reach = false;
+  c.loop.reach_plan = false;
   const ExploreResult on = Explorer(truth, c).run();
   EXPECT_EQ(on.termination, Termination::kNoCandidates);
   ASSERT_FALSE(on.iterations.empty());

@@ -29,10 +29,10 @@ TEST(RayKeysTest, TheWalkVisitsComputeRayKeysKeysInItsOrder) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-40.0F, 40.0F), d(-0.4F, 0.4F);
     octomap::KeyRay oracle;
-    int rays = 0;
+    int long_rays = 0;
     for (int n = 0; n < 4000; ++n) {
       const octomap::point3d a(u(rng), u(rng), u(rng) * 0.1F);
-      octomap::point3d b;
+      octomap::point3d ray_from = a, b;
       switch (n % 4) {
         case 0:  // any direction, up to 40 m
           b = a + octomap::point3d(u(rng), u(rng), u(rng) * 0.1F);
@@ -40,22 +40,27 @@ TEST(RayKeysTest, TheWalkVisitsComputeRayKeysKeysInItsOrder) {
         case 1:  // along x
           b = a + octomap::point3d(u(rng), 0.0F, 0.0F);
           break;
-        case 2:  // exact diagonal in x/y, where the DDA's ties decide
-          b = a + octomap::point3d(5.0F, 5.0F, 0.0F);
+        case 2: {  // an exact diagonal from a voxel centre, where the DDA's ties decide
+          const octomap::point3d c = tree.keyToCoord(tree.coordToKey(a));
+          const float s = static_cast<float>(res) * static_cast<float>(1 + n % 17);
+          ray_from = c;
+          b = c + octomap::point3d(s, (n % 8 < 4 ? s : -s), 0.0F);
           break;
+        }
         default:  // within a voxel or two
           b = a + octomap::point3d(d(rng), d(rng), d(rng));
       }
       RayWalk how;
-      const std::vector<octomap::OcTreeKey> keys = walked(tree, a, b, &how);
-      ASSERT_TRUE(tree.computeRayKeys(a, b, oracle));
+      const std::vector<octomap::OcTreeKey> keys = walked(tree, ray_from, b, &how);
+      ASSERT_TRUE(tree.computeRayKeys(ray_from, b, oracle));
       EXPECT_EQ(how, RayWalk::kEnded);
       ASSERT_EQ(keys.size(), oracle.size()) << n;
       std::size_t i = 0;
       for (const octomap::OcTreeKey& k : oracle) ASSERT_EQ(keys[i++], k) << n;
-      ++rays;
+      long_rays += oracle.size() > 10 ? 1 : 0;
     }
-    EXPECT_EQ(rays, 4000);
+    // The sample holds long rays, not only the short ones.
+    EXPECT_GT(long_rays, 1000);
   }
 }
 

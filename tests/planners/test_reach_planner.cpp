@@ -100,10 +100,25 @@ TEST(ReachPlannerTest, SameSeedSameWays) {
   for (int k = 0; k < 3; ++k) {
     const ReachPlan pa = a.plan(room.sensorAt(-1.5, 0.0), room.sensorAt(3.0, 1.0), 1.0, 0.5);
     const ReachPlan pb = b.plan(room.sensorAt(-1.5, 0.0), room.sensorAt(3.0, 1.0), 1.0, 0.5);
+    ASSERT_EQ(pa.status, ReachPlan::Status::kReached);
+    ASSERT_EQ(pb.status, ReachPlan::Status::kReached);
     ASSERT_EQ(pa.path.size(), pb.path.size());
     for (std::size_t i = 0; i < pa.path.size(); ++i) EXPECT_EQ(pa.path[i], pb.path[i]);
     EXPECT_EQ(pa.attempts, pb.attempts);
   }
+}
+
+// A target 1.5 m above the floor (a deck the map does not hold) is on no storey a way can end
+// on: the planner's nodes keep the heights it sampled, the way's end is checked on its ground.
+TEST(ReachPlannerTest, AWayEndsOnTheTargetsStoreyOnly) {
+  DoorRoom room(false);
+  ReachPlanner planner(room.classifier, room.bounds, ReachPlannerConfig(), 3);
+  const Vec3 from = room.sensorAt(-1.5, 0.0);
+  const Vec3 level = room.sensorAt(3.0, -0.2);
+  ASSERT_EQ(planner.plan(from, level, 1.0, 0.5).status, ReachPlan::Status::kReached);
+  const ReachPlan above = planner.plan(from, level + Vec3(0.0, 0.0, 1.5), 1.0, 0.5);
+  EXPECT_EQ(above.status, ReachPlan::Status::kNotFound);
+  EXPECT_TRUE(above.path.empty());
 }
 
 TEST(ReachPlannerTest, AClosedRoomGivesNoWayAndABadStartIsNamed) {
@@ -122,6 +137,9 @@ TEST(ReachPlannerTest, AClosedRoomGivesNoWayAndABadStartIsNamed) {
   const ReachPlan wall = planner.plan(room.sensorAt(0.45, 0.0), room.sensorAt(3.0, 0.0), 1.0, 0.5);
   EXPECT_EQ(wall.status, ReachPlan::Status::kInvalidStart);
   ReachPlannerConfig bad;
+  bad.margin_m = 0.0;
+  EXPECT_THROW(ReachPlanner(room.classifier, room.bounds, bad, 1), ConfigError);
+  bad = ReachPlannerConfig();
   bad.max_attempts = 0;
   EXPECT_THROW(ReachPlanner(room.classifier, room.bounds, bad, 1), ConfigError);
   bad = ReachPlannerConfig();

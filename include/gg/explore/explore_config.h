@@ -67,10 +67,11 @@ struct LoopConfig {
   /// frontier the graph did not get to (the clean at the robot, "not_seen_from_the_graph"), a
   /// goal-directed plan on the robot's map (planners::ReachPlanner: the planner in goal mode,
   /// without the exploration graph's 0.8 m node spacing) looks for a way to within
-  /// reach_radius_m of it, once per frontier, in at most reach_attempts extension attempts;
+  /// reach_radius_m of it, in at most reach_attempts extension attempts (none for a frontier
+  /// within reach_radius_m of one planned for before);
   /// the robot drives a way found. A 0.9 m door that no exploration node happened to line up
   /// with kept the robot in its start office (office world, seed 4: 3.4 %). false: no plan.
-  bool frontier_reach = true;
+  bool reach_plan = true;
   int reach_attempts = 4000;
   double reach_radius_m = 1.0;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the

@@ -52,8 +52,8 @@ enum class Outcome {
   /// node nearest along it that sees the frontier (LoopConfig::frontier_approach).
   kFrontierApproach,
   /// A way to a frontier the graph did not get to, planned on the robot's map and driven
-  /// (LoopConfig::frontier_reach).
-  kFrontierReach
+  /// (LoopConfig::reach_plan).
+  kReachPlan
 };
 const char* toString(Outcome o);
 
@@ -148,12 +148,13 @@ struct ExploreResult {
   /// First coverage samples at which graph reach reached 95 % and 99 %.
   std::optional<double> reach_time_to_95_s, reach_time_to_99_s;
   int local_iterations = 0, global_relocations = 0;
-  int planner_time_limits = 0;  ///< Iterations whose solve() hit the wall-clock safety limit.
+  /// Local iterations and reach plans that hit the wall-clock safety limit.
+  int planner_time_limits = 0;
   /// Times the watchdog (LoopConfig::progress_timeout_s) sent the robot to the global stage.
   int watchdog_relocations = 0;
   /// Relocations after LoopConfig::gainless_distance_m driven without gain.
   int gainless_relocations = 0;
-  /// Reach plans (LoopConfig::frontier_reach) made, and those that found a way.
+  /// Reach plans (LoopConfig::reach_plan) made, and those that found a way.
   int reach_plans = 0, reach_plans_found = 0;
   /// Times the robot stopped because its map showed an obstacle on the path ahead.
   int obstacle_stops = 0;

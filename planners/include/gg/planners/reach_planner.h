@@ -15,7 +15,7 @@ struct ReachPlannerConfig {
   /// Extension attempts of one plan() (the planner's iterations): the bound that keeps a plan
   /// deterministic, unlike a time limit.
   int max_attempts = 4000;
-  /// The sampling box: the x/y box of the start and the target grown by this (m).
+  /// The sampling box: the x/y box of the start and the target grown by this (m, > 0).
   double margin_m = 2.0;
   double max_extension_m = 1.0;  ///< The planner's range (m).
   double goal_bias = 0.1;        ///< Share of samples drawn from the goal disc.
@@ -48,7 +48,7 @@ struct ReachPlan {
 /// connections; no minimum extension or vertex spacing, unlike the exploration graph), on the
 /// classifier the exploration graph uses, in a box around both ends. It is what lets the
 /// global stage extend its graph through a gap that the exploration graph's 0.8 m node spacing
-/// does not place a node in (a 0.9 m door leaves the body's centre about 0.2 m of play; issue
+/// does not place a node in (a 0.9 m door leaves the body's centre about 0.25 m of play; issue
 /// 22, decision 0016). The OMPL objects are hidden so that the exploration loop compiles
 /// without OMPL.
 class ReachPlanner {
@@ -60,8 +60,9 @@ class ReachPlanner {
                const ReachPlannerConfig& config, std::uint32_t seed);
 
   /// Plans from the sensor position `from` to any free state whose x/y position lies within
-  /// `radius` of `target` and whose sensor height is within `max_dz` of the target's. Each
-  /// call draws from one seeded stream, so a sequence of calls is reproducible.
+  /// `radius` of `target` and whose sensor height, at its own ground, is within `max_dz` of the
+  /// target's. Each call draws its samples and goal samples from streams seeded by the seed and
+  /// the call's number, so a sequence of calls is reproducible.
   ReachPlan plan(const Vec3& from, const Vec3& target, double radius, double max_dz);
 
  private:
