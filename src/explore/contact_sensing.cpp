@@ -1,5 +1,8 @@
 #include "gg/explore/contact_sensing.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace gg::explore {
 
 Contact senseContact(const world::DenseGrid& g, const map::RobotConfig& robot, double ground_z,
@@ -9,17 +12,29 @@ Contact senseContact(const world::DenseGrid& g, const map::RobotConfig& robot, d
   const double res = g.resolution();
   const double z_lo = ground_z - robot.max_step - map_resolution;
   const double z_hi = ground_z + robot.ground_clearance + robot.body_height;
-  for (double z = z_lo + 0.5 * res; z < z_hi; z += res) {
-    for (double y = at.y() - r; y <= at.y() + r; y += res) {
-      for (double x = at.x() - r; x <= at.x() + r; x += res) {
-        const auto l = g.localIndex(Vec3(x, y, z));
-        if (!l) continue;
-        const Vec3 c = g.cellCenter(*l);
-        if ((c.head<2>() - at).norm() > r + 0.5 * res) continue;
-        const CellState s = g.at(*l);
+  // Every cell of the disc's bounding box grown by a cell, by index (samples at a cell's edge
+  // could fall into its neighbour), so that a cell the disc overlaps only at its corner is
+  // among them.
+  const world::Index3 lo = g.globalIndex(Vec3(at.x() - r - res, at.y() - r - res, z_lo));
+  const world::Index3 hi = g.globalIndex(Vec3(at.x() + r + res, at.y() + r + res, z_hi));
+  for (int k = lo.z(); k <= hi.z(); ++k) {
+    for (int j = lo.y(); j <= hi.y(); ++j) {
+      for (int i = lo.x(); i <= hi.x(); ++i) {
+        const world::Index3 l = world::Index3(i, j, k) - g.origin();
+        if ((l.array() < 0).any() || (l.array() >= g.dims().array()).any()) continue;
+        const Vec3 c = g.cellCenter(l);
+        if (c.z() < z_lo || c.z() >= z_hi) continue;
+        const CellState s = g.at(l);
         if (s == CellState::kOccupied && c.z() > ground_z + robot.ground_clearance) {
-          out.occupied.push_back(c);
-        } else if (s == CellState::kFree && c.z() < ground_z) {
+          // The obstacles the body meets by world::BodyCheck's rule: every cell whose square
+          // the footprint disc overlaps. A test of the cell's centre within r + res/2 missed a
+          // bush cell the disc overlapped at its corner, so the map never learnt it (outdoor
+          // world, seed 5).
+          const double ex = std::max(std::abs(c.x() - at.x()) - 0.5 * res, 0.0);
+          const double ey = std::max(std::abs(c.y() - at.y()) - 0.5 * res, 0.0);
+          if (ex * ex + ey * ey < r * r - 1e-9) out.occupied.push_back(c);
+        } else if (s == CellState::kFree && c.z() < ground_z &&
+                   (c.head<2>() - at).norm() <= r + 0.5 * res) {
           out.free.push_back(c);
         }
       }

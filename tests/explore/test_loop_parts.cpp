@@ -12,6 +12,7 @@
 #include "gg/explore/frontiers.h"
 #include "gg/explore/global_graph.h"
 #include "gg/explore/robot_driver.h"
+#include "gg/world/body_check.h"
 #include "gg/world/reachability.h"
 
 namespace gg::explore {
@@ -343,6 +344,21 @@ TEST(ContactSensing, ReportsWhatTheBodyAndWheelsWouldMeet) {
   // Open floor: nothing to report.
   const Contact open = senseContact(g, robot, 0.0, 0.3, Vec2(2.2, 0.0));
   EXPECT_TRUE(open.occupied.empty() && open.free.empty());
+  // A post whose cell [2.4, 2.5) x [0.2, 0.3) the disc at (2.2, 0) overlaps only at its corner
+  // (0.283 m from the centre; the cell's centre lies 0.354 m away, beyond r + res/2): the body
+  // check refuses the pose, and the contact reports the post.
+  set(Vec3(2.4, 0.2, 0.3), Vec3(2.5, 0.3, 0.5), CellState::kOccupied);
+  const Vec2 at(2.2, 0.0);
+  const world::BodyCheck body(g, robot, world::UnknownCells::kOpaque);
+  world::Refusal why;
+  EXPECT_TRUE(std::isnan(body.groundAt(at.x(), at.y(), 0.0, &why)));
+  EXPECT_EQ(why.kind, world::RefusalKind::kBodyCollision) << why.text;
+  const Contact corner = senseContact(g, robot, 0.0, 0.3, at);
+  ASSERT_EQ(corner.occupied.size(), 2U);
+  for (const Vec3& c : corner.occupied) {
+    EXPECT_NEAR(c.x(), 2.45, 1e-9);
+    EXPECT_NEAR(c.y(), 0.25, 1e-9);
+  }
 }
 
 // The repeated-refusal rule on hand-checked positions: nothing for a first refusal, a block at
