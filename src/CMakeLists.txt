@@ -20,7 +20,7 @@ gg_add_library(map
 
 gg_add_library(world
   SOURCES world/dense_grid.cpp world/world_spec.cpp world/world_builder.cpp
-          world/ground_truth.cpp world/reachability.cpp world/body_check.cpp world/mesh_voxelizer.cpp
+          world/ground_truth.cpp world/reachability.cpp world/storeys.cpp world/body_check.cpp world/mesh_voxelizer.cpp
           world/known_map.cpp world/scan_floor.cpp world/terrain.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common gg::map

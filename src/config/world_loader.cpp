@@ -27,6 +27,12 @@ std::string extensionOf(const std::string& path) {
 bool isOctree(const std::string& ext) { return ext == ".bt" || ext == ".ot"; }
 bool isMesh(const std::string& ext) { return ext == ".stl" || ext == ".obj" || ext == ".ply"; }
 
+// `base`: the height of the surface an element stands on (unset = the floor's height).
+std::optional<double> readBase(YamlMap& m) {
+  if (!m.has("base")) return std::nullopt;
+  return m.number("base");
+}
+
 void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
   top.forEach("walls", [&](YamlMap& m) {
     world::WallSpec w;
@@ -41,6 +47,7 @@ void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
       door.height = d.number("height", door.height);
       w.doors.push_back(door);
     });
+    w.base = readBase(m);
     spec.walls.push_back(w);
   });
   top.forEach("boxes", [&](YamlMap& m) { spec.boxes.push_back({m.vec3("min"), m.vec3("max")}); });
@@ -49,6 +56,7 @@ void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
     c.center = m.vec2("center");
     c.radius = m.number("radius", c.radius);
     c.height = m.number("height", c.height);
+    c.base = readBase(m);
     spec.cylinders.push_back(c);
   });
   top.forEach("railings", [&](YamlMap& m) {
@@ -60,6 +68,7 @@ void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
     r.height = m.number("height", r.height);
     r.rails = m.numbers("rails", r.rails);
     r.rail_thickness = m.number("rail_thickness", r.rail_thickness);
+    r.base = readBase(m);
     spec.railings.push_back(r);
   });
   top.forEach("shrubs", [&](YamlMap& m) {
@@ -73,6 +82,7 @@ void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
     s.center = m.vec2("center");
     s.radius = m.number("radius", s.radius);
     s.height = m.number("height", s.height);
+    s.base = readBase(m);
     spec.shrubs.push_back(s);
   });
   top.forEach("steps", [&](YamlMap& m) {
@@ -80,6 +90,7 @@ void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
     s.min = m.vec2("min");
     s.max = m.vec2("max");
     s.height = m.number("height", s.height);
+    s.base = readBase(m);
     spec.steps.push_back(s);
   });
   top.forEach("ditches", [&](YamlMap& m) {
@@ -95,7 +106,20 @@ void readPrimitives(YamlMap& top, world::WorldSpec& spec) {
     r.to = m.vec2("to");
     r.width = m.number("width", r.width);
     r.rise = m.number("rise", r.rise);
+    r.base = readBase(m);
+    if (m.has("thickness")) r.thickness = m.number("thickness");
     spec.ramps.push_back(r);
+  });
+  top.forEach("slabs", [&](YamlMap& m) {
+    world::SlabSpec s;
+    s.min = m.vec2("min");
+    s.max = m.vec2("max");
+    s.z = m.number("z");
+    s.thickness = m.number("thickness", s.thickness);
+    m.forEach("openings", [&](YamlMap& o) {
+      s.openings.push_back({o.vec2("min"), o.vec2("max")});
+    });
+    spec.slabs.push_back(s);
   });
 }
 
@@ -232,7 +256,7 @@ world::WorldSpec loadWorldSpec(const std::string& path) {
     }
   } else if (!spec.walls.empty() || !spec.boxes.empty() || !spec.railings.empty() ||
              !spec.shrubs.empty() || !spec.steps.empty() || !spec.ditches.empty() ||
-             !spec.ramps.empty() || !spec.cylinders.empty()) {
+             !spec.ramps.empty() || !spec.cylinders.empty() || !spec.slabs.empty()) {
     throw ConfigError(path + ": a world with a source file cannot also list primitives");
   } else if (!spec.terrain.flat()) {
     throw ConfigError(path +

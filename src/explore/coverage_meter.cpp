@@ -51,39 +51,48 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
     : grid_(&truth.grid()), footprint_radius_(robot.footprintRadius()), bounds_(truth.bounds()) {
   const double res = map.resolution();
   column_area_m2_ = truth.resolution() * truth.resolution();
-  column_of_.assign(floor.reachable.size(), -1);
+  column_first_ = floor.column_first;
+  next_in_column_ = floor.next_in_column;
+  sensor_height_ = robot.sensor_height;
+  layer_gap_ = robot.ground_clearance + robot.body_height;
+  // Counted, then multiplied: observed_m2 is a count times the cell area too, so a storey seen
+  // whole has a fraction of exactly 1.
+  std::vector<std::size_t> storey_cells(floor.storeys.size(), 0);
   std::unordered_map<std::uint64_t, std::uint32_t> sensor_index, floor_index;
   // Each new probe's change-record tile, from the key that found it (grouped below).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> sensor_pairs, floor_pairs;
-  for (int j = 0; j < floor.ny; ++j) {
-    for (int i = 0; i < floor.nx; ++i) {
-      const std::size_t id = floor.index(i, j);
-      if (!floor.reachable[id] || !std::isfinite(floor.ground[id])) continue;
-      column_of_[id] = static_cast<std::int32_t>(floor_probe_.size());
-      const Vec2 xy = truth.grid().cellCenter(world::Index3(i, j, 0)).head<2>();
-      // The map's quantised ground (ground_level.h), as the robot's classifier sees it.
-      const double ground = map.groundLevel(floor.ground[id]);
-      Vec3 centre;
-      const std::uint64_t s =
-          voxelOf(map, Vec3(xy.x(), xy.y(), ground + robot.sensor_height), &centre);
-      const auto [si, s_new] =
-          sensor_index.try_emplace(s, static_cast<std::uint32_t>(sensor_probes_.size()));
-      if (s_new) {
-        sensor_pairs.emplace_back(tileOfVoxel(s), si->second);
-        sensor_probes_.push_back({centre, 0});
-      }
-      ++sensor_probes_[si->second].columns;
-      const std::uint64_t f = voxelOf(map, Vec3(xy.x(), xy.y(), ground - 0.5 * res), &centre);
-      const auto [fi, f_new] =
-          floor_index.try_emplace(f, static_cast<std::uint32_t>(floor_probes_.size()));
-      if (f_new) {
-        floor_pairs.emplace_back(tileOfVoxel(f), fi->second);
-        floor_probes_.push_back(centre);
-      }
-      floor_probe_.push_back(fi->second);
+  for (const world::FloorCell& cell : floor.cells) {
+    cell_ground_.push_back(cell.ground);
+    storey_cells[cell.storey] += 1;
+    const Vec2 xy = truth.grid().cellCenter(world::Index3(cell.i, cell.j, 0)).head<2>();
+    // The map's quantised ground (ground_level.h), as the robot's classifier sees it.
+    const double ground = map.groundLevel(cell.ground);
+    Vec3 centre;
+    const std::uint64_t s =
+        voxelOf(map, Vec3(xy.x(), xy.y(), ground + robot.sensor_height), &centre);
+    // A sensor probe counts cells of one storey (the key's top 16 bits are free).
+    const std::uint64_t sk = s | (static_cast<std::uint64_t>(cell.storey) << 48);
+    const auto [si, s_new] =
+        sensor_index.try_emplace(sk, static_cast<std::uint32_t>(sensor_probes_.size()));
+    if (s_new) {
+      sensor_pairs.emplace_back(tileOfVoxel(s), si->second);
+      sensor_probes_.push_back({centre, 0, cell.storey});
     }
+    ++sensor_probes_[si->second].columns;
+    const std::uint64_t f = voxelOf(map, Vec3(xy.x(), xy.y(), ground - 0.5 * res), &centre);
+    const auto [fi, f_new] =
+        floor_index.try_emplace(f, static_cast<std::uint32_t>(floor_probes_.size()));
+    if (f_new) {
+      floor_pairs.emplace_back(tileOfVoxel(f), fi->second);
+      floor_probes_.push_back(centre);
+    }
+    floor_probe_.push_back(fi->second);
+  }
+  for (const std::size_t n : storey_cells) {
+    storey_reachable_m2_.push_back(column_area_m2_ * static_cast<double>(n));
   }
   driven_.assign(floor_probe_.size(), 0);
+  observed_per_storey_.assign(floor.storeys.size(), 0);
   sensor_known_.assign(sensor_probes_.size(), 0);
   floor_known_.assign(floor_probes_.size(), 0);
 
@@ -140,9 +149,14 @@ void CoverageMeter::markDrivenOver(const Vec3& p) {
   for (int j = std::max(0, a.y()); j <= b.y(); ++j) {
     for (int i = std::max(0, a.x()); i <= b.x(); ++i) {
       const std::size_t id = static_cast<std::size_t>(j) * grid_->dims().x() + i;
-      if (id >= column_of_.size() || column_of_[id] < 0) continue;
+      if (id >= column_first_.size() || column_first_[id] < 0) continue;
       const Vec2 c = grid_->cellCenter(world::Index3(i, j, 0)).head<2>();
-      if ((c - p.head<2>()).squaredNorm() <= r * r) driven_[column_of_[id]] = 1;
+      if ((c - p.head<2>()).squaredNorm() > r * r) continue;
+      // The column's cell on the ground the robot stands on (a deck above or below is another).
+      const double ground = p.z() - sensor_height_;
+      for (std::int32_t k = column_first_[id]; k >= 0; k = next_in_column_[k]) {
+        if (std::abs(cell_ground_[k] - ground) < layer_gap_) driven_[k] = 1;
+      }
     }
   }
 }
@@ -154,6 +168,7 @@ void CoverageMeter::measureTile(const map::OccupancyMap& map, std::size_t t) con
     if (sensor_known_[k] == 0 && map.cellState(sensor_probes_[k].point) != CellState::kUnknown) {
       sensor_known_[k] = 1;
       observed_columns_ += sensor_probes_[k].columns;
+      observed_per_storey_[sensor_probes_[k].storey] += sensor_probes_[k].columns;
     }
   }
   for (std::uint32_t i = tile.floor_begin; i < tile.floor_end; ++i) {
@@ -171,6 +186,7 @@ Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
     std::fill(sensor_known_.begin(), sensor_known_.end(), 0);
     std::fill(floor_known_.begin(), floor_known_.end(), 0);
     observed_columns_ = 0;
+    std::fill(observed_per_storey_.begin(), observed_per_storey_.end(), 0);
     measured_ = &map;
     forget_revision_ = map.forgetRevision();
     for (std::size_t t = 0; t < tiles_.size(); ++t) measureTile(map, t);
@@ -190,6 +206,11 @@ Coverage CoverageMeter::measure(const map::OccupancyMap& map) const {
   }
   out.floor_m2 = column_area_m2_ * static_cast<double>(floor_columns);
   for (const double v : tile_known_m3_) out.explored_volume_m3 += v;
+  out.storeys.resize(storey_reachable_m2_.size());
+  for (std::size_t k = 0; k < out.storeys.size(); ++k) {
+    out.storeys[k].reachable_m2 = storey_reachable_m2_[k];
+    out.storeys[k].observed_m2 = column_area_m2_ * static_cast<double>(observed_per_storey_[k]);
+  }
   return out;
 }
 
@@ -209,26 +230,22 @@ double graphReach(const world::GroundTruth& truth, const world::FloorAnalysis& f
     buckets[key(n.x(), n.y())].push_back(n - Vec3(0.0, 0.0, sensor_height));
   }
   std::size_t reached = 0;
-  for (int j = 0; j < floor.ny; ++j) {
-    for (int i = 0; i < floor.nx; ++i) {
-      const std::size_t c = floor.index(i, j);
-      if (!floor.reachable[c]) continue;
-      const Vec2 xy = truth.grid().cellCenter(world::Index3(i, j, 0)).head<2>();
-      bool hit = false;
-      for (int dx = -1; dx <= 1 && !hit; ++dx) {
-        for (int dy = -1; dy <= 1 && !hit; ++dy) {
-          const auto it = buckets.find(key(xy.x() + dx * radius, xy.y() + dy * radius));
-          if (it == buckets.end()) continue;
-          for (const Vec3& g : it->second) {
-            if ((g.head<2>() - xy).norm() <= radius && std::abs(g.z() - floor.ground[c]) <= step) {
-              hit = true;
-              break;
-            }
+  for (const world::FloorCell& cell : floor.cells) {
+    const Vec2 xy = truth.grid().cellCenter(world::Index3(cell.i, cell.j, 0)).head<2>();
+    bool hit = false;
+    for (int dx = -1; dx <= 1 && !hit; ++dx) {
+      for (int dy = -1; dy <= 1 && !hit; ++dy) {
+        const auto it = buckets.find(key(xy.x() + dx * radius, xy.y() + dy * radius));
+        if (it == buckets.end()) continue;
+        for (const Vec3& g : it->second) {
+          if ((g.head<2>() - xy).norm() <= radius && std::abs(g.z() - cell.ground) <= step) {
+            hit = true;
+            break;
           }
         }
       }
-      if (hit) ++reached;
     }
+    if (hit) ++reached;
   }
   return static_cast<double>(reached) / floor.reachable_cells;
 }

@@ -105,6 +105,16 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   o << "  \"graph_reach\": " << num(r.graph_reach) << ",\n";
   o << "  \"graph_reach_time_to_95_s\": " << optionalNum(r.reach_time_to_95_s) << ",\n";
   o << "  \"graph_reach_time_to_99_s\": " << optionalNum(r.reach_time_to_99_s) << ",\n";
+  o << "  \"storeys\": [";
+  for (std::size_t k = 0; k < r.storeys.size(); ++k) {
+    const explore::StoreyResult& st = r.storeys[k];
+    o << (k ? ", " : "") << "{\"storey\": " << k << ", \"mean_ground_z\": " << num(st.mean_ground_z)
+      << ", \"reachable_area_m2\": " << num(st.reachable_m2)
+      << ", \"observed_coverage\": " << num(st.observed_coverage)
+      << ", \"graph_reach\": " << num(st.graph_reach)
+      << ", \"visited\": " << (st.visited ? "true" : "false") << "}";
+  }
+  o << "],\n";
   o << "  \"reachable_area_m2\": " << num(r.coverage.reachable_m2) << ",\n";
   o << "  \"observed_area_m2\": " << num(r.coverage.observed_m2) << ",\n";
   o << "  \"explored_volume_m3\": " << num(r.coverage.explored_volume_m3) << ",\n";

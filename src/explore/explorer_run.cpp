@@ -15,6 +15,33 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
+
+// The run's figures per storey. A trajectory sample stands on the storey of the floor cell under
+// its sensor whose ground is within the body's top of the robot's (the least height between two
+// floors it could stand on, as the floor analysis separates a column's cells).
+std::vector<StoreyResult> storeyResults(const world::GroundTruth& truth,
+                                        const world::FloorAnalysis& floor,
+                                        const map::RobotConfig& robot, const ExploreResult& r,
+                                        const GraphReachMeter& reach) {
+  std::vector<StoreyResult> out(floor.storeys.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k].mean_ground_z = floor.storeys[k].mean_ground;
+    out[k].reachable_m2 = floor.storeys[k].area_m2;
+    if (k < r.coverage.storeys.size()) {
+      out[k].observed_coverage = r.coverage.storeys[k].observedFraction();
+    }
+    out[k].graph_reach = reach.storeyFraction(static_cast<int>(k));
+  }
+  const double gap = robot.ground_clearance + robot.body_height;
+  for (const TrajectorySample& t : r.trajectory) {
+    const auto l =
+        truth.grid().localIndex(Vec3(t.sensor.x(), t.sensor.y(), truth.bounds().min.z()));
+    if (!l) continue;
+    const std::int32_t c = floor.cellAt(l->x(), l->y(), t.sensor.z() - robot.sensor_height, gap);
+    if (c >= 0) out[floor.cells[c].storey].visited = true;
+  }
+  return out;
+}
 }  // namespace
 
 void Explorer::Impl::localIteration(IterationRecord& rec) {
@@ -358,6 +385,7 @@ ExploreResult Explorer::run(const Hooks& hooks) {
   s.map->updateInner();
   // finish() brought the meter up to the final graph: no second pass over the world.
   s.result.graph_reach = s.reach->fraction();
+  s.result.storeys = storeyResults(s.truth, s.floor, s.config.robot, s.result, *s.reach);
   s.result.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   return s.result;
 }

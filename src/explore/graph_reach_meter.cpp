@@ -12,7 +12,8 @@ GraphReachMeter::GraphReachMeter(const world::GroundTruth& truth, const world::F
       sensor_height_(sensor_height),
       step_(step),
       radius_(radius),
-      marked_(floor.reachable.size(), 0) {}
+      marked_(floor.cells.size(), 0),
+      reached_per_storey_(floor.storeys.size(), 0) {}
 
 void GraphReachMeter::addNodes(const std::vector<Vec3>& nodes, std::size_t from) {
   const world::DenseGrid& grid = truth_->grid();
@@ -31,18 +32,26 @@ void GraphReachMeter::addNodes(const std::vector<Vec3>& nodes, std::size_t from)
         std::min(f.ny - 1, static_cast<int>(std::ceil((ground.y() + radius_ - lo.y()) / res)));
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        const std::size_t c = f.index(i, j);
-        if (!f.reachable[c] || marked_[c] != 0) continue;
+        const std::int32_t first = f.column_first[f.index(i, j)];
+        if (first < 0) continue;
         const Vec2 xy = grid.cellCenter(world::Index3(i, j, 0)).head<2>();
-        if ((ground.head<2>() - xy).norm() <= radius_ &&
-            std::abs(ground.z() - f.ground[c]) <= step_) {
+        if ((ground.head<2>() - xy).norm() > radius_) continue;
+        // Every cell of the column (one per storey) on the node's ground.
+        for (std::int32_t c = first; c >= 0; c = f.next_in_column[c]) {
+          if (marked_[c] != 0 || std::abs(ground.z() - f.cells[c].ground) > step_) continue;
           marked_[c] = 1;
           ++reached_;
+          ++reached_per_storey_[f.cells[c].storey];
         }
       }
     }
   }
   seen_ = std::max(seen_, nodes.size());
+}
+
+double GraphReachMeter::storeyFraction(int storey) const {
+  const std::size_t cells = floor_->storeys.at(storey).cells;
+  return cells == 0 ? 0.0 : static_cast<double>(reached_per_storey_[storey]) / cells;
 }
 
 double GraphReachMeter::fraction() const {

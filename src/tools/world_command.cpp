@@ -97,6 +97,16 @@ Command addWorldCommand(CLI::App& app) {
     }
     std::printf("reachable floor:  %.2f m^2 (%zu cells)\n", floor.reachable_area_m2,
                 floor.reachable_cells);
+    // Storeys only when there are several: a single-storey world's summary stays as it was.
+    if (floor.storeys.size() > 1) {
+      for (std::size_t k = 0; k < floor.storeys.size(); ++k) {
+        const world::Storey& s = floor.storeys[k];
+        std::printf("storey %zu:%s %.2f m^2, ground z %.2f to %.2f (mean %.2f)%s\n", k,
+                    k < 10 ? "        " : "       ", s.area_m2, s.min_ground, s.max_ground,
+                    s.mean_ground,
+                    static_cast<int>(k) == floor.start_storey ? ", the start's" : "");
+      }
+    }
     std::printf("time (ms):        load %.0f, flood fill %.0f\n", ms(t0, t1), ms(t1, t2));
     std::printf("wrote:            %s\n                  %s\n", bt.c_str(), png.c_str());
     return 0;

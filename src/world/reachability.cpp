@@ -1,6 +1,7 @@
 #include "gg/world/reachability.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -23,6 +24,20 @@ std::string metres(double v) {
 }
 
 }  // namespace
+
+std::int32_t FloorAnalysis::cellAt(int i, int j, double g, double tolerance) const {
+  if (i < 0 || j < 0 || i >= nx || j >= ny || column_first.empty()) return -1;
+  std::int32_t best = -1;
+  double best_dz = tolerance;
+  for (std::int32_t c = column_first[index(i, j)]; c >= 0; c = next_in_column[c]) {
+    const double dz = std::abs(cells[c].ground - g);
+    if (dz <= best_dz) {
+      best_dz = dz;
+      best = c;
+    }
+  }
+  return best;
+}
 
 FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& robot) {
   robot.validate();
@@ -116,28 +131,59 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
   }
   out.start_ground_z = start_ground;
 
-  std::deque<std::pair<int, int>> queue;
-  out.reachable[out.index(si, sj)] = 1;
-  out.ground[out.index(si, sj)] = g0;
-  queue.emplace_back(si, sj);
+  // The fill over floor cells: a column's cells are at least the body's top apart (two floors the
+  // robot stands on), so a reached ground within that of a cell is that cell.
+  const double layer_gap = robot.ground_clearance + robot.body_height;
+  const double step_reach = robot.max_step + 0.5 * res;
+  out.column_first.assign(n, -1);
+  std::vector<std::array<std::int32_t, 4>> links;
+  const auto addCell = [&](int i, int j, double g) {
+    const auto c = static_cast<std::int32_t>(out.cells.size());
+    out.cells.push_back({i, j, g, 0});
+    links.push_back({-1, -1, -1, -1});
+    // Appended at the column's tail, so a column lists its cells in the fill's order.
+    out.next_in_column.push_back(-1);
+    std::int32_t* tail = &out.column_first[out.index(i, j)];
+    while (*tail >= 0) tail = &out.next_in_column[*tail];
+    *tail = c;
+    const std::size_t id = out.index(i, j);
+    if (!out.reachable[id]) {
+      out.reachable[id] = 1;
+      out.ground[id] = g;
+    }
+    return c;
+  };
+  std::deque<std::int32_t> queue;
+  queue.push_back(addCell(si, sj, g0));
   constexpr int kDi[4] = {-1, 1, 0, 0};
   constexpr int kDj[4] = {0, 0, -1, 1};
   while (!queue.empty()) {
-    const auto [i, j] = queue.front();
+    const std::int32_t c = queue.front();
     queue.pop_front();
-    const double g = out.ground[out.index(i, j)];
+    const FloorCell cell = out.cells[c];
     for (int d = 0; d < 4; ++d) {
-      const int ni = i + kDi[d], nj = j + kDj[d];
+      if (links[c][d] >= 0) continue;
+      const int ni = cell.i + kDi[d], nj = cell.j + kDj[d];
       if (ni < 0 || nj < 0 || ni >= out.nx || nj >= out.ny) continue;
-      const std::size_t id = out.index(ni, nj);
-      if (out.reachable[id]) continue;
-      const double ng = search.standAt(ni, nj, g);
-      if (!std::isfinite(ng)) continue;
-      out.reachable[id] = 1;
-      out.ground[id] = ng;
-      queue.emplace_back(ni, nj);
+      // A neighbour already reached on this surface (within a step) is joined without a search:
+      // the fill's hot path asks the ground truth only about floor it has not reached.
+      std::int32_t nc = out.cellAt(ni, nj, cell.ground, step_reach);
+      if (nc < 0) {
+        const double ng = search.standAt(ni, nj, cell.ground);
+        if (!std::isfinite(ng)) continue;
+        nc = out.cellAt(ni, nj, ng, layer_gap);
+        if (nc < 0) {
+          nc = addCell(ni, nj, ng);
+          queue.push_back(nc);
+        }
+      }
+      links[c][d] = nc;
+      // The opposite direction: -x <-> +x, -y <-> +y.
+      std::int32_t& back = links[nc][d ^ 1];
+      if (back < 0) back = c;
     }
   }
+  labelStoreys(out, links, res);
   // Picture classes: at each reachable column's own ground (a sloped field or a ramp), elsewhere
   // at the start's level.
   for (int j = 0; j < out.ny; ++j) {
@@ -157,7 +203,7 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
                                         : FloorAnalysis::Column::kFloor;
     }
   }
-  for (std::uint8_t r : out.reachable) out.reachable_cells += r;
+  out.reachable_cells = out.cells.size();
   out.reachable_area_m2 = static_cast<double>(out.reachable_cells) * res * res;
   return out;
 }

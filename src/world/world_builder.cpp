@@ -116,22 +116,38 @@ GroundTruth buildWorld(const WorldSpec& spec) {
     r.fillRect(box2(d.min, d.max), f - d.depth - spec.floor_thickness, f - d.depth,
                CellState::kOccupied);
   }
-  for (const StepSpec& s : spec.steps)
-    r.fillRect(box2(s.min, s.max), f, f + s.height, CellState::kOccupied);
+  for (const SlabSpec& slab : spec.slabs) {
+    r.fillRect(box2(slab.min, slab.max), slab.z - slab.thickness, slab.z, CellState::kOccupied);
+    // An opening is a hole in this slab only: what lies above or below it is kept.
+    for (const OpeningSpec& o : slab.openings) {
+      r.fillRect(box2(o.min.cwiseMax(slab.min), o.max.cwiseMin(slab.max)), slab.z - slab.thickness,
+                 slab.z, CellState::kFree);
+    }
+  }
+  for (const StepSpec& s : spec.steps) {
+    const double b = s.base.value_or(f);
+    r.fillRect(box2(s.min, s.max), b, b + s.height, CellState::kOccupied);
+  }
   for (const RampSpec& ramp : spec.ramps) {
     const Rect2 rect = segmentRect(ramp.from, ramp.to, ramp.width, 0.0);
     const double len = 2.0 * rect.half_length;
+    const double b = ramp.base.value_or(f);
+    const double below = ramp.thickness.value_or(0.0);
     r.forCells(rect.center - Vec2::Constant(rect.half_length + ramp.width),
-               rect.center + Vec2::Constant(rect.half_length + ramp.width), f, f + ramp.rise,
-               [&](const Index3& l, const Vec3& c) {
+               rect.center + Vec2::Constant(rect.half_length + ramp.width), b - below,
+               b + ramp.rise, [&](const Index3& l, const Vec3& c) {
                  if (!overlaps(rect, c.head<2>(), r.half())) return;
                  const double t =
                      std::clamp((c.head<2>() - ramp.from).dot(rect.axis) / len, 0.0, 1.0);
-                 // A cell is solid when its centre is under the ramp surface.
-                 if (c.z() < f + t * ramp.rise) grid.set(l, CellState::kOccupied);
+                 // A cell is solid when its centre is under the ramp surface: every cell above the
+                 // base for a wedge, those within the thickness for a sloped slab.
+                 const double surface = b + t * ramp.rise;
+                 if (c.z() < surface && (!ramp.thickness || c.z() >= surface - *ramp.thickness))
+                   grid.set(l, CellState::kOccupied);
                });
   }
   for (const WallSpec& w : spec.walls) {
+    const double f = w.base.value_or(spec.floor_height);
     const double len = (w.to - w.from).norm();
     const Vec2 u = (w.to - w.from) / len;
     // The wall is split at its door openings into solid pieces and lintels above the doors.
@@ -159,9 +175,10 @@ GroundTruth buildWorld(const WorldSpec& spec) {
     r.fillRect(box2(b.min.head<2>(), b.max.head<2>()), b.min.z(), b.max.z(), CellState::kOccupied);
   }
   for (const CylinderSpec& c : spec.cylinders) {
-    r.fillRound(c.center, c.radius, f, c.height, [&](double) { return c.radius; });
+    r.fillRound(c.center, c.radius, c.base.value_or(f), c.height, [&](double) { return c.radius; });
   }
   for (const RailingSpec& rail : spec.railings) {
+    const double f = rail.base.value_or(spec.floor_height);
     const double len = (rail.to - rail.from).norm();
     const Vec2 u = (rail.to - rail.from) / len;
     const int gaps = std::max(1, static_cast<int>(std::ceil(len / rail.post_spacing - 1e-9)));
@@ -177,6 +194,7 @@ GroundTruth buildWorld(const WorldSpec& spec) {
     }
   }
   for (const ShrubSpec& s : spec.shrubs) {
+    const double f = s.base.value_or(spec.floor_height);
     if (s.kind == ShrubSpec::Kind::kCone) {
       r.fillRound(s.center, s.radius, f, s.height,
                   [&](double h) { return s.radius * (1.0 - h / s.height); });

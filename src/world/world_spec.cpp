@@ -18,6 +18,11 @@ void finite2(ConfigChecker& c, const char* key, const Vec2& v) {
   c.finite((std::string(key) + ".y").c_str(), v.y());
 }
 
+// `base`, when given, must be finite.
+void base(ConfigChecker& c, const std::optional<double>& b) {
+  if (b) c.finite("base", *b);
+}
+
 }  // namespace
 
 void WorldSpec::validate() const {
@@ -61,6 +66,7 @@ void WorldSpec::validate() const {
     w.positive("thickness", walls[i].thickness);
     w.positive("height", walls[i].height);
     w.require((walls[i].to - walls[i].from).norm() > 0.0, "from and to must differ");
+    base(w, walls[i].base);
     for (std::size_t k = 0; k < walls[i].doors.size(); ++k) {
       const DoorSpec& d = walls[i].doors[k];
       ConfigChecker dc("world." + at("walls", i) + "." + at("doors", k));
@@ -82,6 +88,7 @@ void WorldSpec::validate() const {
     finite2(k, "center", cylinders[i].center);
     k.positive("radius", cylinders[i].radius);
     k.positive("height", cylinders[i].height);
+    base(k, cylinders[i].base);
     k.throwIfAny();
   }
   for (std::size_t i = 0; i < railings.size(); ++i) {
@@ -95,6 +102,7 @@ void WorldSpec::validate() const {
     k.positive("height", r.height);
     k.positive("rail_thickness", r.rail_thickness);
     for (double h : r.rails) k.positive("rails[]", h);
+    base(k, r.base);
     k.throwIfAny();
   }
   for (std::size_t i = 0; i < shrubs.size(); ++i) {
@@ -102,6 +110,7 @@ void WorldSpec::validate() const {
     finite2(k, "center", shrubs[i].center);
     k.positive("radius", shrubs[i].radius);
     k.positive("height", shrubs[i].height);
+    base(k, shrubs[i].base);
     k.throwIfAny();
   }
   const auto rect = [](ConfigChecker& k, const Vec2& lo, const Vec2& hi) {
@@ -113,6 +122,7 @@ void WorldSpec::validate() const {
     ConfigChecker k("world." + at("steps", i));
     rect(k, steps[i].min, steps[i].max);
     k.positive("height", steps[i].height);
+    base(k, steps[i].base);
     k.throwIfAny();
   }
   for (std::size_t i = 0; i < ditches.size(); ++i) {
@@ -130,7 +140,25 @@ void WorldSpec::validate() const {
     k.require((ramps[i].to - ramps[i].from).norm() > 0.0, "from and to must differ");
     k.positive("width", ramps[i].width);
     k.positive("rise", ramps[i].rise);
+    base(k, ramps[i].base);
+    if (ramps[i].thickness) k.positive("thickness", *ramps[i].thickness);
     k.throwIfAny();
+  }
+  for (std::size_t i = 0; i < slabs.size(); ++i) {
+    const SlabSpec& s = slabs[i];
+    ConfigChecker k("world." + at("slabs", i));
+    rect(k, s.min, s.max);
+    k.finite("z", s.z);
+    k.positive("thickness", s.thickness);
+    k.throwIfAny();
+    for (std::size_t o = 0; o < s.openings.size(); ++o) {
+      ConfigChecker oc("world." + at("slabs", i) + "." + at("openings", o));
+      rect(oc, s.openings[o].min, s.openings[o].max);
+      oc.require(s.openings[o].min.x() < s.max.x() && s.openings[o].max.x() > s.min.x() &&
+                     s.openings[o].min.y() < s.max.y() && s.openings[o].max.y() > s.min.y(),
+                 "the opening must overlap its slab");
+      oc.throwIfAny();
+    }
   }
 }
 

@@ -34,10 +34,11 @@ world::WorldSpec room(double floor_z, const Vec2& c, double half) {
   s.start = {c.x() + 0.35, c.y() - 0.25, 0.0};
   s.floor_height = floor_z;
   const Vec2 corners[4] = {c + Vec2(-w, -w), c + Vec2(w, -w), c + Vec2(w, w), c + Vec2(-w, w)};
-  for (int i = 0; i < 4; ++i) s.walls.push_back({corners[i], corners[(i + 1) % 4], 0.2, 2.5, {}});
+  for (int i = 0; i < 4; ++i)
+    s.walls.push_back({corners[i], corners[(i + 1) % 4], 0.2, 2.5, {}, {}});
   // Two pillars, so the graph meets obstacles inside the room as well as its walls.
-  s.cylinders.push_back({c + Vec2(2.5, 2.0), 0.4, 2.0});
-  s.cylinders.push_back({c + Vec2(-3.0, -1.5), 0.4, 2.0});
+  s.cylinders.push_back({c + Vec2(2.5, 2.0), 0.4, 2.0, {}});
+  s.cylinders.push_back({c + Vec2(-3.0, -1.5), 0.4, 2.0, {}});
   return s;
 }
 
@@ -78,7 +79,7 @@ INSTANTIATE_TEST_SUITE_P(EveryFiveCentimetres, FloorHeightTest,
 world::WorldSpec rampWorld() {
   world::WorldSpec s = room(0.0, Vec2(0.0, 0.0), 8.0);
   s.cylinders.clear();
-  s.ramps.push_back({Vec2(-4.0, 0.0), Vec2(2.0, 0.0), 3.0, 0.6});
+  s.ramps.push_back({Vec2(-4.0, 0.0), Vec2(2.0, 0.0), 3.0, 0.6, {}, {}});
   s.boxes.push_back({Vec3(2.0, -1.5, 0.0), Vec3(6.0, 1.5, 0.6)});
   return s;
 }

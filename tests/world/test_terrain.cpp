@@ -27,7 +27,7 @@ WorldSpec field(const TerrainSpec& terrain) {
   s.start = {0.0, 0.0, 0.0};
   s.floor_height = 0.35;
   s.terrain = terrain;
-  s.cylinders.push_back({Vec2(3.05, 3.05), 0.3, 1.5});
+  s.cylinders.push_back({Vec2(3.05, 3.05), 0.3, 1.5, {}});
   return s;
 }
 

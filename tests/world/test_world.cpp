@@ -93,8 +93,8 @@ TEST(WorldBuilderTest, ShrubDitchStepAndDoorAreUntraversable) {
 
 TEST(WorldBuilderTest, RampIsClimbedAndStepIsNot) {
   WorldSpec spec = roomSpec();
-  spec.steps.push_back({Vec2(6.0, 0.0), Vec2(10.0, 4.0), 0.5});
-  spec.ramps.push_back({Vec2(2.0, 7.0), Vec2(8.0, 7.0), 2.0, 0.5});
+  spec.steps.push_back({Vec2(6.0, 0.0), Vec2(10.0, 4.0), 0.5, {}});
+  spec.ramps.push_back({Vec2(2.0, 7.0), Vec2(8.0, 7.0), 2.0, 0.5, {}, {}});
   const GroundTruth truth = buildWorld(spec);
   const FloorAnalysis floor = analyzeFloor(truth, map::RobotConfig());
   const DenseGrid& g = truth.grid();
@@ -118,7 +118,7 @@ TEST(WorldBuilderTest, BadStartPosesAreRejectedWithAMessage) {
   spec.start = {0.1, 5.0, 0.0};
   EXPECT_THROW(analyzeFloor(buildWorld(spec), map::RobotConfig()), ConfigError);
   spec.start = {5.0, 5.0, 0.0};
-  spec.cylinders.push_back({Vec2(5.0, 5.0), 0.5, 2.0});
+  spec.cylinders.push_back({Vec2(5.0, 5.0), 0.5, 2.0, {}});
   try {
     analyzeFloor(buildWorld(spec), map::RobotConfig());
     FAIL();
@@ -215,7 +215,7 @@ TEST(WorldFileTest, SharedRealMapsLoad) {
 TEST(WorldBuilderTest, NotStandableStartsSayWhy) {
   // On the edge of a 0.4 m step: the footprint spans the step.
   WorldSpec spec = roomSpec();
-  spec.steps.push_back({Vec2(5.0, 0.0), Vec2(10.0, 10.0), 0.4});
+  spec.steps.push_back({Vec2(5.0, 0.0), Vec2(10.0, 10.0), 0.4, {}});
   spec.start = {5.0, 5.0, 0.0};
   try {
     analyzeFloor(buildWorld(spec), map::RobotConfig());

@@ -135,6 +135,15 @@ struct GivenUpFrontier {
   std::string reason;
 };
 
+/// The outcome of a run on one storey (world::FloorAnalysis::storeys, same order).
+struct StoreyResult {
+  double mean_ground_z = 0.0;      ///< The storey's mean ground height (m).
+  double reachable_m2 = 0.0;       ///< Its reachable floor.
+  double observed_coverage = 0.0;  ///< Coverage::storeys' observed fraction at the end.
+  double graph_reach = 0.0;        ///< GraphReachMeter::storeyFraction at the end.
+  bool visited = false;            ///< Whether the robot stood on it at a trajectory sample.
+};
+
 /// The outcome of a run.
 struct ExploreResult {
   Termination termination = Termination::kInterrupted;
@@ -142,8 +151,9 @@ struct ExploreResult {
   bool completed = false;
   double sim_time_s = 0.0;
   double distance_m = 0.0;
-  Coverage coverage;         ///< At the end.
-  double graph_reach = 0.0;  ///< See Explorer::graphReach().
+  Coverage coverage;                  ///< At the end.
+  double graph_reach = 0.0;           ///< See Explorer::graphReach().
+  std::vector<StoreyResult> storeys;  ///< Per storey; one for a world without stacked floor.
   std::optional<double> time_to_95_s, time_to_99_s;
   /// First coverage samples at which graph reach reached 95 % and 99 %.
   std::optional<double> reach_time_to_95_s, reach_time_to_99_s;

@@ -14,11 +14,11 @@ namespace gg::explore {
 /// Graph reach over time: graphReach() (coverage_meter.h, kept as the test oracle) kept up to
 /// date as nodes are added, for a coverage sample every simulated second.
 ///
-/// The global graph only ever gains nodes, so a reachable column, once reached, stays reached:
-/// each new node marks the reachable columns of its disc of `radius` whose ground is within
-/// `step` of the node's ground (its height minus `sensor_height`), and the fraction is the count
-/// of marked columns over the reachable ones. A node costs one disc of (2 radius / resolution)^2
-/// columns, whatever the size of the world; fraction() is O(1).
+/// The global graph only ever gains nodes, so a reachable floor cell, once reached, stays reached:
+/// each new node marks the reachable cells (of any storey) of its disc of `radius` whose ground
+/// is within `step` of the node's ground (its height minus `sensor_height`), and the fraction is
+/// the count of marked cells over the reachable ones. A node costs one disc of (2 radius /
+/// resolution)^2 columns, whatever the size of the world; fraction() is O(1).
 class GraphReachMeter {
  public:
   /// @param[in] truth, floor the ground truth and its reachable floor; both must outlive this.
@@ -31,8 +31,10 @@ class GraphReachMeter {
   /// addNodes() from the first node not yet given: the graph's node list grows at its end.
   void update(const std::vector<Vec3>& nodes) { addNodes(nodes, seen_); }
 
-  /// Reached reachable columns / reachable columns (0 without reachable floor).
+  /// Reached reachable cells / reachable cells (0 without reachable floor).
   double fraction() const;
+  /// fraction() on one storey (FloorAnalysis::storeys); throws std::out_of_range for another.
+  double storeyFraction(int storey) const;
   std::size_t reachedColumns() const { return reached_; }
 
  private:
@@ -43,6 +45,7 @@ class GraphReachMeter {
   double radius_;
   std::vector<std::uint8_t> marked_;
   std::size_t reached_ = 0;
+  std::vector<std::size_t> reached_per_storey_;
   std::size_t seen_ = 0;
 };
 

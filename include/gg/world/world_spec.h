@@ -26,6 +26,8 @@ struct WallSpec {
   double thickness = 0.2;
   double height = 2.5;
   std::vector<DoorSpec> doors;
+  /// Height of the surface it stands on (YAML `base`); default the floor's height.
+  std::optional<double> base;
 };
 
 /// A solid axis-aligned box (furniture, pillars, raised platforms).
@@ -39,6 +41,8 @@ struct CylinderSpec {
   Vec2 center = Vec2::Zero();
   double radius = 0.2;
   double height = 2.5;
+  /// Height of the surface it stands on (YAML `base`); default the floor's height.
+  std::optional<double> base;
 };
 
 /// A railing: posts plus horizontal rails. The LiDAR sees through the gaps between rails while
@@ -51,6 +55,8 @@ struct RailingSpec {
   double height = 1.1;                 ///< Post height (m).
   std::vector<double> rails = {0.35};  ///< Rail centre heights above the floor (m).
   double rail_thickness = 0.06;        ///< Rail cross-section edge (m).
+  /// Height of the surface it stands on (YAML `base`); default the floor's height.
+  std::optional<double> base;
 };
 
 /// A shrub or traffic cone: lower than the sensor, taller than the step limit.
@@ -60,6 +66,8 @@ struct ShrubSpec {
   Vec2 center = Vec2::Zero();
   double radius = 0.4;  ///< Radius at the base (m).
   double height = 0.5;
+  /// Height of the surface it stands on (YAML `base`); default the floor's height.
+  std::optional<double> base;
 };
 
 /// A raised step or platform: the floor inside the rectangle is `height` higher.
@@ -67,6 +75,8 @@ struct StepSpec {
   Vec2 min = Vec2::Zero();
   Vec2 max = Vec2::Zero();
   double height = 0.4;
+  /// Height of the surface it stands on (YAML `base`); default the floor's height.
+  std::optional<double> base;
 };
 
 /// A ditch: the floor inside the rectangle is removed down to `depth` below the floor.
@@ -82,6 +92,27 @@ struct RampSpec {
   Vec2 to = Vec2::Zero();
   double width = 1.5;
   double rise = 0.5;
+  /// Height its low end starts from (YAML `base`); default the floor's height.
+  std::optional<double> base;
+  /// Unset: solid from `base` up to its surface (a wedge). Set: a sloped slab this thick under
+  /// its surface, with space below (a garage ramp between decks).
+  std::optional<double> thickness;
+};
+
+/// A rectangular hole in a slab (a ramp well, an atrium, a stairwell).
+struct OpeningSpec {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+};
+
+/// A horizontal deck at any height (a storey's floor, a mezzanine): solid from `z - thickness`
+/// to `z` over the rectangle, except in its openings.
+struct SlabSpec {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+  double z = 3.0;  ///< Top surface (m).
+  double thickness = 0.3;
+  std::vector<OpeningSpec> openings;
 };
 
 /// A ground-truth world described by primitives (the YAML world format), or by a file.
@@ -115,6 +146,7 @@ struct WorldSpec {
   std::vector<StepSpec> steps;
   std::vector<DitchSpec> ditches;
   std::vector<RampSpec> ramps;
+  std::vector<SlabSpec> slabs;
 
   /// Throws gg::ConfigError naming the element and field of every invalid value.
   void validate() const;

@@ -1,0 +1,7 @@
+# Exploration of the three-deck garage (configs/worlds/garage.yaml): decks joined by 7.5 degree
+# ramps, an atrium open to the deck below, at graphgain's shipped settings (every key and its
+# default: docs/configuration.md, or `graphgain explore --config <file> --print-config`).
+world: ../worlds/garage.yaml
+seed: 1
+gain:
+  method: graph     # graph | unknown

@@ -1,0 +1,98 @@
+// Coverage and graph reach per storey on the two-deck world (issue #23): what the map knows on
+// the deck counts for the deck only, and a node on the deck reaches the deck only.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gg/config/world_loader.h"
+#include "gg/explore/coverage_meter.h"
+#include "gg/explore/graph_reach_meter.h"
+#include "gg/world/known_map.h"
+#include "gg/world/world_builder.h"
+
+namespace gg::explore {
+namespace {
+
+class StoreyCoverageTest : public ::testing::Test {
+ protected:
+  StoreyCoverageTest()
+      : truth_(world::buildWorld(
+            config::loadWorldSpec(std::string(GG_CONFIGS_DIR) + "/worlds/unit/two_decks.yaml"))),
+        floor_(world::analyzeFloor(truth_, robot_)),
+        map_(map::MapConfig(), map::chooseFrameOrigin(truth_.bounds(), map::MapConfig())) {}
+
+  // Cells of a storey whose column centre satisfies `pred`, counted from the floor analysis.
+  template <typename P>
+  std::size_t count(int storey, P pred) const {
+    std::size_t n = 0;
+    for (const world::FloorCell& c : floor_.cells) {
+      const Vec3 p = truth_.grid().cellCenter(world::Index3(c.i, c.j, 0));
+      n += c.storey == storey && pred(p.x(), p.y());
+    }
+    return n;
+  }
+
+  map::RobotConfig robot_;
+  world::GroundTruth truth_;
+  world::FloorAnalysis floor_;
+  map::OccupancyMap map_;
+};
+
+TEST_F(StoreyCoverageTest, AKnownDeckCountsForTheDeckAlone) {
+  ASSERT_EQ(floor_.storeys.size(), 2u);
+  // The map knows the ground truth west of x = 3 (the well's west edge) and above z = 2.6: the
+  // deck's sensor height there (its 2.3 m ground in 0.3 m voxels: 2.4 + 0.75) but not the
+  // floor's (0.2 m ground: 0.3 + 0.75).
+  world::observeGroundTruth(truth_, Aabb{Vec3(-0.5, -0.5, 2.6), Vec3(3.0, 10.5, 4.5)}, map_);
+  const CoverageMeter meter(truth_, floor_, robot_, map_);
+  const Coverage c = meter.measure(map_);
+  ASSERT_EQ(c.storeys.size(), 2u);
+  EXPECT_NEAR(c.storeys[0].reachable_m2, floor_.storeys[0].area_m2, 1e-9);
+  EXPECT_NEAR(c.storeys[1].reachable_m2, floor_.storeys[1].area_m2, 1e-9);
+  EXPECT_EQ(c.storeys[0].observed_m2, 0.0);
+  const std::size_t west = count(1, [](double x, double) { return x < 3.0; });
+  ASSERT_GT(west, 1000u);
+  EXPECT_NEAR(c.storeys[1].observed_m2, 0.01 * static_cast<double>(west), 1e-9);
+  EXPECT_NEAR(c.observed_m2, c.storeys[1].observed_m2, 1e-9);
+}
+
+TEST_F(StoreyCoverageTest, AWhollyKnownWorldCoversEveryStoreyExactly) {
+  world::observeGroundTruth(truth_, truth_.bounds(), map_);
+  const Coverage c = CoverageMeter(truth_, floor_, robot_, map_).measure(map_);
+  ASSERT_EQ(c.storeys.size(), 2u);
+  // Fractions of exactly 1 (metrics.json's schema caps them there).
+  EXPECT_EQ(c.storeys[0].observedFraction(), 1.0);
+  EXPECT_EQ(c.storeys[1].observedFraction(), 1.0);
+  EXPECT_EQ(c.observedFraction(), 1.0);
+}
+
+TEST_F(StoreyCoverageTest, DrivingOnTheFloorCoversTheFloorNotTheDeckAbove) {
+  CoverageMeter meter(truth_, floor_, robot_, map_);
+  // The robot stands on the floor under the deck, off the cell lattice so that no cell centre
+  // lies on its footprint's 0.3 m circle. The columns under it hold a cell of each storey.
+  meter.markDrivenOver(Vec3(6.02, 5.03, 0.2 + robot_.sensor_height));
+  const Coverage c = meter.measure(map_);
+  const auto under = [](double x, double y) { return std::hypot(x - 6.02, y - 5.03) < 0.3; };
+  ASSERT_EQ(count(0, under), count(1, under));
+  ASSERT_GT(count(0, under), 20u);
+  EXPECT_NEAR(c.floor_m2, 0.01 * static_cast<double>(count(0, under)), 1e-9);
+}
+
+TEST_F(StoreyCoverageTest, ANodeOnTheDeckReachesTheDeckOnly) {
+  GraphReachMeter meter(truth_, floor_, robot_.sensor_height, 0.5, 1.0);
+  const std::vector<Vec3> nodes = {Vec3(6.05, 5.05, 2.3 + robot_.sensor_height)};
+  meter.update(nodes);
+  EXPECT_EQ(meter.storeyFraction(0), 0.0);
+  const std::size_t disc =
+      count(1, [](double x, double y) { return std::hypot(x - 6.05, y - 5.05) <= 1.0; });
+  EXPECT_EQ(meter.reachedColumns(), disc);
+  EXPECT_NEAR(meter.storeyFraction(1), static_cast<double>(disc) / floor_.storeys[1].cells, 1e-12);
+  // The one-shot oracle counts the same cells of every storey.
+  EXPECT_NEAR(meter.fraction(), graphReach(truth_, floor_, nodes, robot_.sensor_height, 0.5, 1.0),
+              1e-12);
+  EXPECT_THROW(meter.storeyFraction(2), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace gg::explore
