@@ -162,6 +162,7 @@ Section hullSection(const hull::HullConfig& h) {
   s.real("downsample_cell", h.downsample_cell)
       .real("max_edge_length", h.max_edge_length)
       .real("narrow_gap_length", h.narrow_gap_length)
+      .real("storey_band_m", h.storey_band_m)
       .text("narrow_gap_measure", toString(h.narrow_gap_measure))
       .list("label_precedence", labels);
   return s;

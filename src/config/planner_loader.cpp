@@ -84,6 +84,7 @@ void readHull(YamlMap& h, hull::HullConfig& c) {
   c.downsample_cell = h.number("downsample_cell", c.downsample_cell);
   c.max_edge_length = h.number("max_edge_length", c.max_edge_length);
   c.narrow_gap_length = h.number("narrow_gap_length", c.narrow_gap_length);
+  c.storey_band_m = h.number("storey_band_m", c.storey_band_m);
   c.narrow_gap_measure =
       hull::parseNarrowGapMeasure(h.string("narrow_gap_measure", toString(c.narrow_gap_measure)));
   const std::vector<std::string> names = h.strings("label_precedence", {});

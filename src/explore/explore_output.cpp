@@ -178,11 +178,22 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
 
 std::string coverageCsv(const explore::ExploreResult& r) {
   std::ostringstream o;
-  o << "t_s,observed,floor,explored_volume_m3,distance_m,graph_reach\n";
+  o << "t_s,observed,floor,explored_volume_m3,distance_m,graph_reach";
+  // A world of several storeys adds each storey's observed coverage and graph reach.
+  const std::size_t storeys =
+      r.coverage_samples.empty() ? 0 : r.coverage_samples.front().storey_observed.size();
+  for (std::size_t k = 0; k < storeys; ++k) {
+    o << ",observed_storey_" << k << ",graph_reach_storey_" << k;
+  }
+  o << '\n';
   for (const explore::CoverageSample& s : r.coverage_samples) {
     o << fixed(s.t_s, 2) << ',' << fixed(s.observed, 6) << ',' << fixed(s.floor, 6) << ','
       << fixed(s.explored_volume_m3, 3) << ',' << fixed(s.distance_m, 3) << ','
-      << fixed(s.graph_reach, 6) << '\n';
+      << fixed(s.graph_reach, 6);
+    for (std::size_t k = 0; k < storeys && k < s.storey_observed.size(); ++k) {
+      o << ',' << fixed(s.storey_observed[k], 6) << ',' << fixed(s.storey_graph_reach[k], 6);
+    }
+    o << '\n';
   }
   return o.str();
 }

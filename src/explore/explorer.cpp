@@ -252,7 +252,13 @@ void Explorer::Impl::sampleCoverage() {
   s.distance_m = result.distance_m;
   reach->update(graph.nodes());
   s.graph_reach = reach->fraction();
-  result.coverage_samples.push_back(s);
+  if (c.storeys.size() > 1) {
+    for (std::size_t k = 0; k < c.storeys.size(); ++k) {
+      s.storey_observed.push_back(c.storeys[k].observedFraction());
+      s.storey_graph_reach.push_back(reach->storeyFraction(static_cast<int>(k)));
+    }
+  }
+  result.coverage_samples.push_back(std::move(s));
   result.coverage = c;
   if (s.observed > best_observed + config.loop.stall_min_gain) {
     best_observed = s.observed;

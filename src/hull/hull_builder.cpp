@@ -32,7 +32,7 @@ LabeledPolygon buildHull(const std::vector<HullPoint>& points, const HullConfig&
 }
 
 LabeledPolygon buildHull(const ExplorationTree& tree, const HullConfig& config) {
-  return buildHull(collectHullPoints(tree), config);
+  return buildHull(collectHullPoints(tree, config.storey_band_m), config);
 }
 
 }  // namespace gg::hull

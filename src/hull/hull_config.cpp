@@ -47,6 +47,7 @@ void HullConfig::validate() const {
             "downsample_cell must be 0 (off) or >= 0.001 m");
   c.inRange("max_edge_length", max_edge_length, 1e-3, kMaxHullCoordinate);
   c.inRange("narrow_gap_length", narrow_gap_length, 0.0, kMaxHullCoordinate);
+  c.inRange("storey_band_m", storey_band_m, 0.0, kMaxHullCoordinate);
   c.require(narrow_gap_measure == NarrowGapMeasure::kOpening ||
                 narrow_gap_measure == NarrowGapMeasure::kChain,
             "narrow_gap_measure must be opening or chain");
@@ -69,7 +70,7 @@ void HullConfig::validate() const {
 bool HullConfig::operator==(const HullConfig& o) const {
   return downsample_cell == o.downsample_cell && label_precedence == o.label_precedence &&
          max_edge_length == o.max_edge_length && narrow_gap_length == o.narrow_gap_length &&
-         narrow_gap_measure == o.narrow_gap_measure;
+         narrow_gap_measure == o.narrow_gap_measure && storey_band_m == o.storey_band_m;
 }
 
 }  // namespace gg::hull

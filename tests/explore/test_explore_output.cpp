@@ -52,8 +52,9 @@ ExploreResult sampleResult() {
   IterationRecord it;
   it.wall.gain_ms = 2.0;
   r.iterations.push_back(it);
-  r.coverage_samples.push_back({0.0, 0.1, 0.05, 3.0, 0.0});
-  r.coverage_samples.push_back({1.0, 0.2, 0.1, 6.0, 1.5, 0.25});
+  r.coverage_samples.push_back({0.0, 0.1, 0.05, 3.0, 0.0, 0.0, {}, {}});
+  r.coverage_samples.push_back({1.0, 0.2, 0.1, 6.0, 1.5, 0.25, {}, {}});
+  r.storeys.push_back({0.2, 300.0, 0.5, 0.25, true});
   return r;
 }
 
@@ -87,6 +88,11 @@ TEST(ExploreOutput, MetricsJsonHasExactlyTheSchemasKeysInItsOrder) {
   EXPECT_EQ(m["frontiers_left"].as<int>(), 7);
   EXPECT_EQ(m["reach_plans"].as<int>(), 4);
   EXPECT_EQ(m["reach_plans_found"].as<int>(), 3);
+  const YAML::Node storey = schema["properties"]["storeys"]["items"];
+  ASSERT_EQ(m["storeys"].size(), 1u);
+  EXPECT_EQ(keysOf(m["storeys"][0]), requiredOf(storey));
+  EXPECT_TRUE(m["storeys"][0]["visited"].as<bool>());
+  EXPECT_DOUBLE_EQ(m["storeys"][0]["reachable_area_m2"].as<double>(), 300.0);
 }
 
 TEST(ExploreOutput, AFigureThatWasNeverReachedIsNull) {
@@ -108,6 +114,24 @@ TEST(ExploreOutput, CoverageCsvHasAHeaderAndARowPerSample) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], "t_s,observed,floor,explored_volume_m3,distance_m,graph_reach");
   EXPECT_EQ(lines[2], "1.00,0.200000,0.100000,6.000,1.500,0.250000");
+}
+
+TEST(ExploreOutput, CoverageCsvOfSeveralStoreysHasAColumnPairPerStorey) {
+  ExploreResult r = sampleResult();
+  for (CoverageSample& s : r.coverage_samples) {
+    s.storey_observed = {s.observed, 0.0};
+    s.storey_graph_reach = {s.graph_reach, 0.125};
+  }
+  std::istringstream csv(coverageCsv(r));
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0],
+            "t_s,observed,floor,explored_volume_m3,distance_m,graph_reach,observed_storey_0,"
+            "graph_reach_storey_0,observed_storey_1,graph_reach_storey_1");
+  EXPECT_EQ(lines[2],
+            "1.00,0.200000,0.100000,6.000,1.500,0.250000,0.200000,0.250000,0.000000,0.125000");
 }
 
 class AtomicFileTest : public ::testing::Test {

@@ -62,6 +62,33 @@ TEST(BuildHullTest, DoorwayNarrowerThanTwoRobotSizesIsBlocked) {
   EXPECT_EQ(unknown, 3);
 }
 
+// A deck 2.8 m above the room (issue #23) whose wall stands over the doorway: its occupied
+// points share the doorway's x/y, and would close it in a single 2-D hull of every point.
+TEST(BuildHullTest, ADeckAboveNeverClosesTheRoomsDoorway) {
+  ExplorationTree t = room(4.0);
+  for (double x = 2.0; x <= 4.0 + 1e-9; x += 0.25) {
+    t.failures.push_back({Vec3(x, 6.0, 0.75 + 2.8), L::kOccupied, 0, 0.5});
+  }
+  const auto passableUnknown = [](const LabeledPolygon& h) {
+    int n = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) n += h.labels[i] == L::kUnknown && h.passable(i);
+    return n;
+  };
+  HullConfig split;
+  ASSERT_GT(split.storey_band_m, 0.0);  // the default splits by storey
+  EXPECT_EQ(passableUnknown(buildHull(t, split)), 3);
+  EXPECT_EQ(passableUnknown(buildHull(room(4.0), split)), 3);
+  HullConfig single;
+  single.storey_band_m = 0.0;  // the official code's one hull
+  EXPECT_EQ(passableUnknown(buildHull(t, single)), 0);
+  // A deck below is another storey too.
+  ExplorationTree below = room(4.0);
+  for (double x = 2.0; x <= 4.0 + 1e-9; x += 0.25) {
+    below.failures.push_back({Vec3(x, 6.0, 0.75 - 2.8), L::kOccupied, 0, 0.5});
+  }
+  EXPECT_EQ(passableUnknown(buildHull(below, split)), 3);
+}
+
 // The room with a 1.0 m doorway in its top wall between occupied points at x = 2.5 and 3.5,
 // through which the tree saw one unknown point 0.7 m beyond the wall line.
 ExplorationTree bulgingDoorRoom() {

@@ -30,6 +30,23 @@ TEST(CollectHullPointsTest, NodesThenFailuresProjectedToTwoD) {
   EXPECT_EQ(p[3].label, L::kBeyondWindow);
 }
 
+TEST(CollectHullPointsTest, TheStoreyBandKeepsThePointsOfTheRootsStorey) {
+  ExplorationTree tree;
+  tree.nodes.push_back({Vec3(9, 9, 0.75), -1, 0.0});
+  tree.root = 1;
+  tree.nodes.push_back({Vec3(1, 2, 3.55), 0, 2.0});  // the root, on a deck 2.8 m up
+  tree.nodes.push_back({Vec3(3, 4, 2.45), 1, 1.0});  // up the ramp, 1.1 m below the root
+  tree.failures.push_back({Vec3(5, 6, 3.6), L::kUnknown, 1, 0.5});
+  tree.failures.push_back({Vec3(7, 8, 0.7), L::kOccupied, 0, 1.0});  // the deck below
+  const std::vector<HullPoint> p = collectHullPoints(tree, 1.2);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].position, Vec2(1, 2));
+  EXPECT_EQ(p[1].position, Vec2(3, 4));
+  EXPECT_EQ(p[2].position, Vec2(5, 6));
+  EXPECT_EQ(collectHullPoints(tree, 0.0).size(), 5u);
+  EXPECT_EQ(collectHullPoints(tree, 1.05).size(), 2u);
+}
+
 TEST(DownsampleTest, HighestPrecedenceLabelWinsTheCell) {
   const HullConfig c;  // occupied > beyond-window > unknown > successful, 0.5 m cells
   const std::vector<HullPoint> in = {pt(0.1, 0.1, L::kSuccessful), pt(0.2, 0.3, L::kUnknown),

@@ -72,6 +72,9 @@ struct CoverageSample {
   double distance_m = 0.0;
   /// Graph reach (Explorer::graphReach()) of the global graph at this time.
   double graph_reach = 0.0;
+  /// Per storey (world::FloorAnalysis::storeys), only for a world of several storeys (empty
+  /// otherwise): observed coverage and graph reach of each storey's reachable floor.
+  std::vector<double> storey_observed, storey_graph_reach;
 };
 
 /// One control step of the robot.

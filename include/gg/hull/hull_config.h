@@ -64,6 +64,12 @@ struct HullConfig {
   /// narrow_gap_filter.h) is strictly shorter than this (m) are marked blocked. The paper uses
   /// 2 x robot size.
   double narrow_gap_length = 1.2;
+  /// One hull per storey (issue #23): only V_ch points within this height (m) of the root's
+  /// enter the hull, so a deck above or below the robot never closes or opens one of its edges.
+  /// 0 = every point (the official code's single 2-D hull). The default, twice the body's top
+  /// (ground clearance + body height) of the default robot, keeps a ramp's and a sloped field's
+  /// points and drops a deck 2 m or more away.
+  double storey_band_m = 1.2;
   /// What the narrow-gap filter measures: the opening between the flanking obstacle vertices
   /// (default) or the chain between them.
   NarrowGapMeasure narrow_gap_measure = NarrowGapMeasure::kOpening;

@@ -25,8 +25,10 @@ inline bool isUsableHullPosition(const Vec2& p) {
 }
 
 /// V_ch = V_rrt ∪ V_fail: every tree node (label successful, the root included) followed by
-/// every failure record (its own label), in container order, projected to x/y.
-std::vector<HullPoint> collectHullPoints(const ExplorationTree& tree);
+/// every failure record (its own label), in container order, projected to x/y. With
+/// `storey_band` > 0, only the points within that height of the root's (HullConfig::
+/// storey_band_m): the root's storey.
+std::vector<HullPoint> collectHullPoints(const ExplorationTree& tree, double storey_band = 0.0);
 
 /// Grid down-sampling (the paper's voxel filter, without PCL's label averaging).
 ///
