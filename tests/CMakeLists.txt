@@ -23,7 +23,7 @@ gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classi
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
                                  world/test_railing_alcove.cpp world/test_scan_floor.cpp
                                  world/test_terrain.cpp world/test_storeys.cpp
-            DEPS gg::world gg::config gg::sensor gg_octomap)
+            DEPS gg::world gg::config gg::sensor gg::io gg_octomap)
 gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
                                    explore/test_global_stage.cpp explore/test_graph_reach_meter.cpp
                                    explore/test_storey_coverage.cpp
@@ -125,6 +125,12 @@ if(GG_BUILD_TOOLS)
   set_tests_properties(plot_exploration PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
   # The tool's planning iteration on floors at any height, ramps, real maps and far coordinates.
   gg_add_test(test_gg_real_input SOURCES integration/test_real_input.cpp DEPS gg_plan_session)
+  # A world of three storeys in a short form: the loop runs on it and reports every storey.
+  add_test(NAME cli_explore_garage
+           COMMAND graphgain explore --config "${PROJECT_SOURCE_DIR}/configs/explore/garage.yaml"
+                   --max-sim-time 40 --no-pictures --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_garage")
+  set_tests_properties(cli_explore_garage PROPERTIES LABELS cli TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "storey 0: +observed [1-9][0-9]\\.[0-9]+ %, graph reach [0-9.]+ %, visited")
   if(EXISTS "${GG_SHARED_DATA_DIR}/geb079.bt")
     add_test(NAME cli_world_geb079
              COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/real_maps/geb079.yaml"

@@ -102,8 +102,18 @@ void addProgress(const std::string& dir, double period, LogRun& run) {
   if (!in) return;
   std::string line;
   // Header: t_s,observed,floor,explored_volume_m3,distance_m[,graph_reach]; a run written before
-  // graph reach was sampled has no sixth column, and its graph reach is SQL NULL.
+  // graph reach was sampled has no sixth column, and its graph reach is SQL NULL. A world of
+  // several storeys adds per-storey columns (observed_storey_<k>, graph_reach_storey_<k>), each a
+  // progress property of its own (ompl_benchmark_statistics adds the columns it meets).
   std::getline(in, line);
+  std::vector<std::string> extra;
+  {
+    std::istringstream header(line);
+    std::string name;
+    for (int k = 0; std::getline(header, name, ','); ++k) {
+      if (k >= 6) extra.push_back(name + " REAL");
+    }
+  }
   double next = 0.0;
   std::map<std::string, std::string> last;
   bool last_taken = true;
@@ -128,6 +138,10 @@ void addProgress(const std::string& dir, double period, LogRun& run) {
             {"explored_volume REAL", volume},
             {"distance REAL", distance},
             {"graph_reach REAL", reach}};
+    std::string field;
+    for (std::size_t k = 0; k < extra.size() && std::getline(row, field, ','); ++k) {
+      last[extra[k]] = field;
+    }
     last_taken = t_s + 1e-9 >= next;
     if (!last_taken) continue;
     next = t_s + period;

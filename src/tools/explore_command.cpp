@@ -260,6 +260,14 @@ Command addExploreCommand(CLI::App& app) {
     std::printf("coverage:     observed %.2f %%, floor %.2f %%, graph reach %.2f %%, %.1f m^3\n",
                 100.0 * r.coverage.observedFraction(), 100.0 * r.coverage.floorFraction(),
                 100.0 * r.graph_reach, r.coverage.explored_volume_m3);
+    // A world of several storeys: each storey's figures (a single storey's are the totals).
+    for (std::size_t k = 0; r.storeys.size() > 1 && k < r.storeys.size(); ++k) {
+      const explore::StoreyResult& st = r.storeys[k];
+      std::printf(
+          "storey %zu:     observed %.2f %%, graph reach %.2f %%, %s (ground %.1f m, %.1f m^2)\n",
+          k, 100.0 * st.observed_coverage, 100.0 * st.graph_reach,
+          st.visited ? "visited" : "not visited", st.mean_ground_z, st.reachable_m2);
+    }
     std::printf("robot:        %.1f m driven, %zu collisions", r.distance_m, r.collisions.size());
     if (!r.scan_hole_refusals.empty()) {
       std::printf(", %zu refusals at holes of the scan", r.scan_hole_refusals.size());

@@ -185,22 +185,33 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
   }
   labelStoreys(out, links, res);
   // Picture classes: at each reachable column's own ground (a sloped field or a ramp), elsewhere
-  // at the start's level.
+  // at the start's level; per storey (a world of several) at the column's cell of that storey,
+  // elsewhere at the storey's mean ground.
+  const auto pictureClass = [&](int i, int j, double level) {
+    const double g = search.columnGround(i, j, level);
+    bool obstacle = g == std::numeric_limits<double>::infinity();
+    const double z_lo = level + robot.max_step + 0.5 * res;
+    const double z_hi = level + robot.sensor_height;
+    for (int k = grid.globalIndex(Vec3(0, 0, z_lo)).z() - grid.origin().z();
+         !obstacle && k <= grid.globalIndex(Vec3(0, 0, z_hi)).z() - grid.origin().z(); ++k) {
+      obstacle = search.solid(grid.atOr(Index3(i, j, k), CellState::kFree));
+    }
+    return obstacle        ? FloorAnalysis::Column::kObstacle
+           : std::isnan(g) ? FloorAnalysis::Column::kNoFloor
+                           : FloorAnalysis::Column::kFloor;
+  };
+  if (out.storeys.size() > 1) out.storey_columns.assign(out.storeys.size(), out.columns);
   for (int j = 0; j < out.ny; ++j) {
     for (int i = 0; i < out.nx; ++i) {
       const std::size_t id = out.index(i, j);
-      const double level = out.reachable[id] ? out.ground[id] : start_ground;
-      const double g = search.columnGround(i, j, level);
-      bool obstacle = g == std::numeric_limits<double>::infinity();
-      const double z_lo = level + robot.max_step + 0.5 * res;
-      const double z_hi = level + robot.sensor_height;
-      for (int k = grid.globalIndex(Vec3(0, 0, z_lo)).z() - grid.origin().z();
-           !obstacle && k <= grid.globalIndex(Vec3(0, 0, z_hi)).z() - grid.origin().z(); ++k) {
-        obstacle = search.solid(grid.atOr(Index3(i, j, k), CellState::kFree));
+      out.columns[id] = pictureClass(i, j, out.reachable[id] ? out.ground[id] : start_ground);
+      for (std::size_t k = 0; k < out.storey_columns.size(); ++k) {
+        double level = out.storeys[k].mean_ground;
+        for (std::int32_t c = out.column_first[id]; c >= 0; c = out.next_in_column[c]) {
+          if (out.cells[c].storey == static_cast<int>(k)) level = out.cells[c].ground;
+        }
+        out.storey_columns[k][id] = pictureClass(i, j, level);
       }
-      out.columns[id] = obstacle        ? FloorAnalysis::Column::kObstacle
-                        : std::isnan(g) ? FloorAnalysis::Column::kNoFloor
-                                        : FloorAnalysis::Column::kFloor;
     }
   }
   out.reachable_cells = out.cells.size();

@@ -46,8 +46,9 @@ class CoverageLogsTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // A finished run: its record, metrics and coverage samples every second up to 12 s.
-  void writeRun(const std::string& method) {
+  // A finished run: its record, metrics and coverage samples every second up to 12 s; with
+  // `storeys`, the per-storey columns of a world of two storeys.
+  void writeRun(const std::string& method, bool storeys = false) {
     const fs::path run = dir_ / "runs" / "railing_room" / (method + "_s1");
     fs::create_directories(run);
     RunRecord r;
@@ -62,9 +63,15 @@ class CoverageLogsTest : public ::testing::Test {
            " \"collisions\": 0, \"wall\": {\"sim_speed\": 4.8, \"final_gain_ms\": {\"mean\": "
            "1.5}}}\n";
     std::ofstream csv(run / "coverage.csv");
-    csv << "t_s,observed,floor,explored_volume_m3,distance_m\n";
+    csv << "t_s,observed,floor,explored_volume_m3,distance_m"
+        << (storeys ? ",graph_reach,observed_storey_0,graph_reach_storey_0,observed_storey_1,"
+                      "graph_reach_storey_1"
+                    : "")
+        << "\n";
     for (int t = 0; t <= 12; ++t) {
-      csv << t << ".00," << t / 12.0 * 0.975 << ",0.5," << 10 * t << ".000," << t << ".000\n";
+      csv << t << ".00," << t / 12.0 * 0.975 << ",0.5," << 10 * t << ".000," << t << ".000";
+      if (storeys) csv << ",0.5,0.9,0.8,0.1,0.0";
+      csv << "\n";
     }
   }
 
@@ -101,6 +108,18 @@ TEST_F(CoverageLogsTest, ARunsFiguresBecomeItsColumnsAndItsSamplesFollowThePerio
   EXPECT_EQ(run.progress[3].at("distance REAL"), "12.000");
 }
 
+TEST_F(CoverageLogsTest, PerStoreyColumnsBecomeProgressPropertiesOfTheirOwn) {
+  writeRun("graph", /*storeys=*/true);
+  const CoverageLogs logs = buildCoverageLogs(campaign_, {dir_.string()});
+  const LogRun& run = logs.experiments.at(0).planners.at(0).runs.at(0);
+  ASSERT_EQ(run.progress.size(), 4u);
+  EXPECT_EQ(run.progress[3].at("graph_reach REAL"), "0.5");
+  EXPECT_EQ(run.progress[3].at("observed_storey_0 REAL"), "0.9");
+  EXPECT_EQ(run.progress[3].at("graph_reach_storey_0 REAL"), "0.8");
+  EXPECT_EQ(run.progress[3].at("observed_storey_1 REAL"), "0.1");
+  EXPECT_EQ(run.progress[3].at("graph_reach_storey_1 REAL"), "0.0");
+}
+
 TEST_F(CoverageLogsTest, ARunWithoutMetricsHasEveryMetricColumnEmpty) {
   writeRun("graph");
   std::filesystem::remove(dir_ / "runs" / "railing_room" / "graph_s1" / "metrics.json");
@@ -116,7 +135,8 @@ TEST_F(CoverageLogsTest, TheDatabaseIsBuiltOrNothingIsLeft) {
   if (!fs::exists("/usr/bin/ompl_benchmark_statistics")) {
     GTEST_SKIP() << "ompl-demos is not installed (scripts/setup installs it)";
   }
-  writeRun("graph");
+  // One run with per-storey progress columns, one without: the script adds the columns it meets.
+  writeRun("graph", /*storeys=*/true);
   writeRun("unknown");
   const CoverageLogs logs = buildCoverageLogs(campaign_, {dir_.string()});
   EXPECT_TRUE(logs.missing.empty());

@@ -8,6 +8,7 @@
 #include "gg/config/world_loader.h"
 #include "gg/explore/coverage_meter.h"
 #include "gg/explore/graph_reach_meter.h"
+#include "gg/gain/unknown_gain.h"
 #include "gg/world/known_map.h"
 #include "gg/world/world_builder.h"
 
@@ -92,6 +93,31 @@ TEST_F(StoreyCoverageTest, ANodeOnTheDeckReachesTheDeckOnly) {
   EXPECT_NEAR(meter.fraction(), graphReach(truth_, floor_, nodes, robot_.sensor_height, 0.5, 1.0),
               1e-12);
   EXPECT_THROW(meter.storeyFraction(2), std::out_of_range);
+}
+
+// DSVP's Unknown Gain counts voxels in a slab of +-0.4 m around the viewpoint's sensor: what is
+// unknown on the deck above or the floor below never counts (issue #23).
+TEST_F(StoreyCoverageTest, UnknownGainCountsNothingOnAnotherDeck) {
+  gain::GainConfig gc;
+  gc.method = gain::GainMethod::kUnknown;
+  gc.min_effective_gain = 0.0;
+  const auto gainAt = [&](const map::OccupancyMap& m, const Vec3& v) {
+    gain::UnknownGain g(m, gc);
+    g.prepare(gain::GainContext());
+    return g.evaluate(v).cells;
+  };
+  const Vec3 on_floor(6.05, 5.05, 0.2 + robot_.sensor_height);
+  const Vec3 on_deck(6.05, 5.05, 2.3 + robot_.sensor_height);
+  // The floor's storey known up to the deck's underside (1.97 m), the deck and above unknown.
+  map::OccupancyMap below(map::MapConfig(), map_.frameOrigin());
+  world::observeGroundTruth(truth_, Aabb{Vec3(-0.5, -0.5, -0.5), Vec3(24.5, 10.5, 1.9)}, below);
+  EXPECT_EQ(gainAt(below, on_floor), 0);
+  EXPECT_GT(gainAt(below, on_deck), 100);  // the same map: the deck's viewpoint sees its unknown
+  // The deck's storey known from its slab up, the floor below unknown.
+  map::OccupancyMap above(map::MapConfig(), map_.frameOrigin());
+  world::observeGroundTruth(truth_, Aabb{Vec3(-0.5, -0.5, 2.0), Vec3(24.5, 10.5, 4.5)}, above);
+  EXPECT_EQ(gainAt(above, on_deck), 0);
+  EXPECT_GT(gainAt(above, on_floor), 100);
 }
 
 }  // namespace

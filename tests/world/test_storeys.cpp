@@ -1,5 +1,6 @@
 // Storeys: decks, ramps and slab openings in the world format, the fill across ramps onto floor
 // stacked over floor already reached, and the storey split (issue #23).
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -7,6 +8,7 @@
 
 #include "gg/common/error.h"
 #include "gg/config/world_loader.h"
+#include "gg/io/top_view.h"
 #include "gg/world/reachability.h"
 #include "gg/world/world_builder.h"
 
@@ -96,6 +98,30 @@ TEST_F(TwoDecksTest, TheRampRisesThroughTheWellWithSpaceBelowItsSlab) {
   EXPECT_EQ(g.at(*g.localIndex(Vec3(3.02, 8.0, 0.17 + 0.35))), CellState::kFree);
 }
 
+// The top view draws one panel per storey: the crate on the floor is an obstacle in the floor's
+// panel and reachable deck in the deck's; the car on the deck the other way round.
+TEST_F(TwoDecksTest, TheTopViewHasAPanelPerStorey) {
+  const io::RgbImage one = io::renderTopView(truth_, floor_);
+  const int scale = 600 / floor_.nx + (600 % floor_.nx != 0);
+  ASSERT_EQ(one.width % 2, 0);
+  const int panel = (one.width - 12) / 2;
+  ASSERT_EQ(panel, floor_.nx * scale);
+  const int label = one.height - floor_.ny * scale;
+  ASSERT_GT(label, 0);
+  const auto pixel = [&](int p, double x, double y) {
+    const auto l = truth_.grid().localIndex(Vec3(x, y, 1.0));
+    const int px = p * (panel + 12) + l->x() * scale + scale / 2;
+    const int py = label + (floor_.ny - 1 - l->y()) * scale + scale / 2;
+    const std::size_t k = (static_cast<std::size_t>(py) * one.width + px) * 3;
+    return std::array<int, 3>{one.rgb[k], one.rgb[k + 1], one.rgb[k + 2]};
+  };
+  const std::array<int, 3> green{150, 215, 140}, dark{70, 70, 70};
+  EXPECT_EQ(pixel(0, 15.05, 4.05), dark);   // the crate, on the floor
+  EXPECT_EQ(pixel(1, 15.05, 4.05), green);  // the deck above it
+  EXPECT_EQ(pixel(0, 10.05, 2.95), green);  // the floor under the car
+  EXPECT_EQ(pixel(1, 10.05, 2.95), dark);   // the car, on the deck
+}
+
 // The storey split never cuts floor that is nowhere stacked, whatever its slopes and steps:
 // the sloped, noisy field, and the default world with its stage, loading dock, ramps and pit.
 TEST(StoreysTest, WorldsWithoutStackedFloorAreOneStorey) {
@@ -109,6 +135,31 @@ TEST(StoreysTest, WorldsWithoutStackedFloorAreOneStorey) {
     for (const std::uint8_t r : f.reachable) columns += r;
     EXPECT_EQ(columns, f.cells.size()) << name;
   }
+}
+
+// Stairs are impassable for this robot (its 0.6 m footprint spans two or three 0.28 m treads,
+// beyond the 0.2 m step limit) and must read so: the upper floor is reached by the ramp only.
+TEST(StoreysTest, TheTwoStoreyOfficeIsClimbedByItsRampNotItsStairs) {
+  WorldSpec spec = config::loadWorldSpec(kWorlds + "office_two_storey.yaml");
+  const FloorAnalysis f = analyzeFloor(buildWorld(spec), map::RobotConfig());
+  ASSERT_EQ(f.storeys.size(), 2u);
+  EXPECT_NEAR(f.storeys[1].mean_ground, 3.0, 1e-9);
+  EXPECT_GT(f.storeys[1].area_m2, 400.0);
+  // No cell on the flight's treads above its first steps.
+  const GroundTruth truth = buildWorld(spec);
+  const DenseGrid& g = truth.grid();
+  int treads = 0;
+  for (const FloorCell& c : f.cells) {
+    const Vec3 p = g.cellCenter(Index3(c.i, c.j, 0));
+    const bool on_flight = p.x() > 33.0 && p.x() < 38.04 && p.y() > 12.0 && p.y() < 13.2;
+    treads += on_flight && c.ground > 0.5;
+  }
+  EXPECT_EQ(treads, 0);
+  // Without the ramp the stair leads nowhere: one storey, nothing above half a metre.
+  spec.ramps.clear();
+  const FloorAnalysis no_ramp = analyzeFloor(buildWorld(spec), map::RobotConfig());
+  ASSERT_EQ(no_ramp.storeys.size(), 1u);
+  EXPECT_LT(no_ramp.storeys[0].max_ground, 0.5);
 }
 
 TEST(StoreysTest, SlabsAndBasesAreValidatedWithTheElementNamed) {

@@ -11,6 +11,9 @@ namespace gg::io {
 /// obstacles at the robot's height (dark grey), no floor (black), and the start pose (red disc
 /// with a heading tick). Each grid column becomes `scale` x `scale` pixels, with scale chosen so
 /// that the longer side has at least `min_pixels` pixels (and at most 4096). North (+y) is up.
+/// A world of several storeys gets one panel per storey, left to right from the lowest, each
+/// labelled with its mean ground and drawn at that storey's level (FloorAnalysis::
+/// storey_columns); the start is drawn in its storey's panel.
 RgbImage renderTopView(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
                        int min_pixels = 600);
 

@@ -50,6 +50,9 @@ struct FloorAnalysis {
   /// level.
   enum class Column : std::uint8_t { kNoFloor = 0, kFloor = 1, kObstacle = 2 };
   std::vector<Column> columns;
+  /// A world of several storeys: `columns` per storey, at the column's cell of that storey or
+  /// else the storey's mean ground (empty for one storey).
+  std::vector<std::vector<Column>> storey_columns;
   /// Ground height under the robot at reachable columns; NaN elsewhere.
   std::vector<double> ground;
   /// 1 where the robot's centre can be reached from the start with its whole footprint.

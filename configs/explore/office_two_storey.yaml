@@ -1,0 +1,8 @@
+# Exploration of the two-storey office (configs/worlds/office_two_storey.yaml): floors joined by an
+# 8 degree ramp (the stair is impassable for this robot), at graphgain's shipped settings (every
+# key and its default: docs/configuration.md, or `graphgain explore --config <file>
+# --print-config`).
+world: ../worlds/office_two_storey.yaml
+seed: 1
+gain:
+  method: graph     # graph | unknown
