@@ -131,6 +131,17 @@ if(GG_BUILD_TOOLS)
                    --max-sim-time 40 --no-pictures --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_garage")
   set_tests_properties(cli_explore_garage PROPERTIES LABELS cli TIMEOUT 600
                        PASS_REGULAR_EXPRESSION "storey 0: +observed [1-9][0-9]\\.[0-9]+ %, graph reach [0-9.]+ %, visited")
+  # The whole loop on the storey --probe-z picks: the garage's middle deck.
+  add_test(NAME cli_explore_garage_middle_deck
+           COMMAND graphgain explore --config "${PROJECT_SOURCE_DIR}/configs/explore/garage.yaml"
+                   --start 3,15 --probe-z 3.55 --max-sim-time 30 --no-pictures
+                   --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_garage_middle")
+  set_tests_properties(cli_explore_garage_middle_deck PROPERTIES LABELS cli TIMEOUT 600
+                       PASS_REGULAR_EXPRESSION "storey 1: +observed [1-9][0-9]\\.[0-9]+ %, graph reach [0-9.]+ %, visited")
+  add_test(NAME cli_explore_rejects_a_bad_start
+           COMMAND graphgain explore --config "${PROJECT_SOURCE_DIR}/configs/explore/garage.yaml"
+                   --start 3,x --out "${CMAKE_CURRENT_BINARY_DIR}/cli/explore_bad_start")
+  set_tests_properties(cli_explore_rejects_a_bad_start PROPERTIES LABELS cli WILL_FAIL TRUE)
   if(EXISTS "${GG_SHARED_DATA_DIR}/geb079.bt")
     add_test(NAME cli_world_geb079
              COMMAND graphgain world --config "${PROJECT_SOURCE_DIR}/configs/real_maps/geb079.yaml"

@@ -21,6 +21,10 @@ constexpr int kExitBadInput = 2;
 /// Nothing to plan: the start is not valid in the robot's map, or no viewpoint was found.
 constexpr int kExitNothingToPlan = 3;
 
+/// Parses a start pose option ("x,y" or "x,y,yaw", finite numbers).
+/// @throws ConfigError naming `option` and the text.
+Pose2 parseStartOption(const std::string& option, const std::string& text);
+
 /// Options shared by the commands that load a world.
 struct WorldOptions {
   std::string config;

@@ -1,5 +1,6 @@
 // `graphgain explore`: one exploration run of a world, with its metrics, data and pictures.
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -108,7 +109,8 @@ Command addExploreCommand(CLI::App& app) {
       "Explore a world with the simulated robot: local stage (ExplorationRRG + hull + gain), "
       "global relocation, LiDAR; writes metrics.json, CSV data, map.bt and pictures");
   struct Options {
-    std::string config, gain, out = "out/explore", snapshots, problems;
+    std::string config, gain, out = "out/explore", snapshots, problems, start;
+    double probe_z = 0.0;
     std::vector<std::string> settings;
     unsigned seed = 1;
     double max_sim_time = 0.0;
@@ -124,6 +126,11 @@ Command addExploreCommand(CLI::App& app) {
   cmd->add_option("--set", o->settings,
                   "Override a key of the config: KEY=VALUE with a dotted key, e.g. "
                   "planner.max_extension=1.5 (repeatable)");
+  cmd->add_option("--start", o->start,
+                  "Start pose 'x,y[,yaw]' (overrides the config's and the world's)");
+  cmd->add_option("--probe-z", o->probe_z,
+                  "Height at or above the start's floor and below anything above it: the storey "
+                  "to start on (overrides start.probe_z)");
   cmd->add_option("--out", o->out, "Output folder (created if missing)");
   cmd->add_flag("--shadow-gain", o->shadow,
                 "Also evaluate the other gain on every tree (timed, not deciding)");
@@ -152,6 +159,17 @@ Command addExploreCommand(CLI::App& app) {
     if (cmd->count("--seed") > 0) c.seed = o->seed;
     if (o->shadow) c.shadow_gain = true;
     if (cmd->count("--max-sim-time") > 0) c.loop.max_sim_time_s = o->max_sim_time;
+    // The start and its storey: the run's key below names them, so the config hash differs.
+    std::string start_key;
+    if (!o->start.empty()) {
+      file.overrides.start = parseStartOption("--start", o->start);
+      start_key += "|start=" + o->start;
+    }
+    if (cmd->count("--probe-z") > 0) {
+      if (!std::isfinite(o->probe_z)) throw ConfigError("--probe-z: must be a finite height");
+      file.overrides.start_probe_z = o->probe_z;
+      start_key += "|probe_z=" + std::to_string(o->probe_z);
+    }
     if (o->print_config) {
       c.validate();
       std::fputs(config::exploreFileYaml(file).c_str(), stdout);
@@ -240,6 +258,7 @@ Command addExploreCommand(CLI::App& app) {
     std::string run_key =
         method + "|" + std::to_string(c.seed) + "|" + std::to_string(c.loop.max_sim_time_s);
     for (const auto& [key, value] : settings) run_key += "|" + key + "=" + value;
+    run_key += start_key;
     info.config_hash = explore::fnv1a(run_key, explore::fnv1a(config_text));
     writeFileAtomic((out / "coverage.csv").string(), explore::coverageCsv(r));
     writeFileAtomic((out / "trajectory.csv").string(), explore::trajectoryCsv(r));

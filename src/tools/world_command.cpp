@@ -25,27 +25,29 @@ void WorldOptions::add(CLI::App& app) {
       ->check(CLI::PositiveNumber);
 }
 
+Pose2 parseStartOption(const std::string& option, const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw ConfigError(option + " '" + text + "': expected numbers 'x,y' or 'x,y,yaw'");
+    }
+  }
+  if (v.size() < 2 || v.size() > 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) ||
+      (v.size() == 3 && !std::isfinite(v[2]))) {
+    throw ConfigError(option + " '" + text + "': expected finite numbers 'x,y' or 'x,y,yaw'");
+  }
+  return Pose2{v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+}
+
 config::WorldOverrides WorldOptions::overrides(const CLI::App& app) const {
   config::WorldOverrides o;
-  if (!start.empty()) {
-    std::vector<double> v;
-    std::stringstream ss(start);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      try {
-        std::size_t used = 0;
-        v.push_back(std::stod(item, &used));
-        if (used != item.size()) throw std::invalid_argument(item);
-      } catch (const std::exception&) {
-        throw ConfigError("--start '" + start + "': expected numbers 'x,y' or 'x,y,yaw'");
-      }
-    }
-    if (v.size() < 2 || v.size() > 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) ||
-        (v.size() == 3 && !std::isfinite(v[2]))) {
-      throw ConfigError("--start '" + start + "': expected finite numbers 'x,y' or 'x,y,yaw'");
-    }
-    o.start = Pose2{v[0], v[1], v.size() == 3 ? v[2] : 0.0};
-  }
+  if (!start.empty()) o.start = parseStartOption("--start", start);
   if (app.count("--probe-z") > 0) o.start_probe_z = probe_z;
   if (app.count("--mesh-resolution") > 0) o.mesh_resolution = mesh_resolution;
   return o;

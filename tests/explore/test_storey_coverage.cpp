@@ -9,6 +9,7 @@
 #include "gg/explore/coverage_meter.h"
 #include "gg/explore/graph_reach_meter.h"
 #include "gg/gain/unknown_gain.h"
+#include "gg/map/state_classifier.h"
 #include "gg/world/known_map.h"
 #include "gg/world/world_builder.h"
 
@@ -118,6 +119,25 @@ TEST_F(StoreyCoverageTest, UnknownGainCountsNothingOnAnotherDeck) {
   world::observeGroundTruth(truth_, Aabb{Vec3(-0.5, -0.5, 2.0), Vec3(24.5, 10.5, 4.5)}, above);
   EXPECT_EQ(gainAt(above, on_deck), 0);
   EXPECT_GT(gainAt(above, on_floor), 100);
+}
+
+// The classifier on the fully known two-deck world: a state under the deck stands on the floor
+// (the deck above is a ceiling, never ground), one on the deck stands on the deck, and the floor
+// below the deck is never the deck's ground (the search is within a step of the reference).
+TEST_F(StoreyCoverageTest, EachStateStandsOnTheGroundOfItsOwnStorey) {
+  world::observeGroundTruth(truth_, truth_.bounds(), map_);
+  const map::StateClassifier c(map_, robot_);
+  const map::StateResult below = c.classifyAt(6.05, 5.05, 0.2);
+  EXPECT_EQ(below.state, map::StateClass::kFree) << map::describe(below, robot_);
+  EXPECT_NEAR(below.ground_z, map_.groundLevel(0.2), 1e-9);
+  const map::StateResult above = c.classifyAt(6.05, 5.05, 2.3);
+  EXPECT_EQ(above.state, map::StateClass::kFree) << map::describe(above, robot_);
+  EXPECT_NEAR(above.ground_z, map_.groundLevel(2.3), 1e-9);
+  // The sensor slab is the node's own: the two sensors are a storey apart.
+  EXPECT_GT(above.position.z() - below.position.z(), 1.8);
+  // Under the car on the deck the floor is free; on the deck the car is an obstacle.
+  EXPECT_EQ(c.classifyAt(10.05, 2.95, 0.2).state, map::StateClass::kFree);
+  EXPECT_EQ(c.classifyAt(10.05, 2.95, 2.3).state, map::StateClass::kOccupied);
 }
 
 }  // namespace
