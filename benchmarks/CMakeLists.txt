@@ -29,6 +29,7 @@ gg_set_target_properties(gg_bench_scenarios)
 
 gg_add_benchmark(bench_foundation SOURCES bench_foundation.cpp DEPS gg_bench_scenarios
                  SMOKE_FILTER ClassifyState)
+target_compile_definitions(bench_foundation PRIVATE GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake)

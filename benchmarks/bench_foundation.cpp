@@ -1,16 +1,21 @@
 // Benchmarks of the foundation: state and motion classification on a map snapshot, one LiDAR
-// scan simulated and inserted on the default world, and scan insertion along a drive. Build
+// scan simulated and inserted on the default world, scan insertion along a drive, and the ground
+// truth's floor analysis. Build
 // Release (RelWithDebInfo -O2); never benchmark Debug builds.
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "map_snapshot.h"
 #include <benchmark/benchmark.h>
 
+#include "gg/config/world_loader.h"
 #include "gg/map/state_classifier.h"
 #include "gg/sensor/simulated_lidar.h"
+#include "gg/world/reachability.h"
+#include "gg/world/world_builder.h"
 
 namespace {
 
@@ -154,6 +159,20 @@ void BM_UpdateInnerAfterTenScans(benchmark::State& state) {
   state.counters["nodes"] = static_cast<double>(m.octree()->size());
 }
 BENCHMARK(BM_UpdateInnerAfterTenScans)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// range(0): the default world (0, one storey, 742598 cells) or the three-deck garage (1, 292159
+// cells in three storeys): the fill over floor cells, the storey split and the picture classes.
+void BM_AnalyzeFloor(benchmark::State& state) {
+  static const world::GroundTruth worlds[2] = {
+      world::buildWorld(
+          config::loadWorldSpec(std::string(GG_CONFIGS_DIR) + "/worlds/indoor_corridors.yaml")),
+      world::buildWorld(
+          config::loadWorldSpec(std::string(GG_CONFIGS_DIR) + "/worlds/garage.yaml"))};
+  const world::GroundTruth& truth = worlds[state.range(0)];
+  const map::RobotConfig robot;
+  for (auto _ : state) benchmark::DoNotOptimize(world::analyzeFloor(truth, robot).cells.size());
+}
+BENCHMARK(BM_AnalyzeFloor)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
