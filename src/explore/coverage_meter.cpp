@@ -54,7 +54,7 @@ CoverageMeter::CoverageMeter(const world::GroundTruth& truth, const world::Floor
   column_first_ = floor.column_first;
   next_in_column_ = floor.next_in_column;
   sensor_height_ = robot.sensor_height;
-  layer_gap_ = robot.ground_clearance + robot.body_height;
+  layer_gap_ = floor.layer_gap;
   // Counted, then multiplied: observed_m2 is a count times the cell area too, so a storey seen
   // whole has a fraction of exactly 1.
   std::vector<std::size_t> storey_cells(floor.storeys.size(), 0);

@@ -17,8 +17,7 @@ double msSince(Clock::time_point t0) {
 }
 
 // The run's figures per storey. A trajectory sample stands on the storey of the floor cell under
-// its sensor whose ground is within the body's top of the robot's (the least height between two
-// floors it could stand on, as the floor analysis separates a column's cells).
+// its sensor whose ground is within the floor analysis's layer gap of the robot's.
 std::vector<StoreyResult> storeyResults(const world::GroundTruth& truth,
                                         const world::FloorAnalysis& floor,
                                         const map::RobotConfig& robot, const ExploreResult& r,
@@ -32,12 +31,12 @@ std::vector<StoreyResult> storeyResults(const world::GroundTruth& truth,
     }
     out[k].graph_reach = reach.storeyFraction(static_cast<int>(k));
   }
-  const double gap = robot.ground_clearance + robot.body_height;
   for (const TrajectorySample& t : r.trajectory) {
     const auto l =
         truth.grid().localIndex(Vec3(t.sensor.x(), t.sensor.y(), truth.bounds().min.z()));
     if (!l) continue;
-    const std::int32_t c = floor.cellAt(l->x(), l->y(), t.sensor.z() - robot.sensor_height, gap);
+    const std::int32_t c =
+        floor.cellAt(l->x(), l->y(), t.sensor.z() - robot.sensor_height, floor.layer_gap);
     if (c >= 0) out[floor.cells[c].storey].visited = true;
   }
   return out;

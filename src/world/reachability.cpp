@@ -133,7 +133,7 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
 
   // The fill over floor cells: a column's cells are at least the body's top apart (two floors the
   // robot stands on), so a reached ground within that of a cell is that cell.
-  const double layer_gap = robot.ground_clearance + robot.body_height;
+  out.layer_gap = robot.ground_clearance + robot.body_height;
   const double step_reach = robot.max_step + 0.5 * res;
   out.column_first.assign(n, -1);
   std::vector<std::array<std::int32_t, 4>> links;
@@ -171,7 +171,7 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       if (nc < 0) {
         const double ng = search.standAt(ni, nj, cell.ground);
         if (!std::isfinite(ng)) continue;
-        nc = out.cellAt(ni, nj, ng, layer_gap);
+        nc = out.cellAt(ni, nj, ng, out.layer_gap);
         if (nc < 0) {
           nc = addCell(ni, nj, ng);
           queue.push_back(nc);

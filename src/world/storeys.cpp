@@ -63,13 +63,11 @@ void labelStoreys(FloorAnalysis& f, const std::vector<std::array<std::int32_t, 4
   // Regions: connected level cells that never share a column (a gently sloped helix is cut where
   // it comes round over itself), and every other cell alone. Labelled in the fill's order.
   std::vector<std::int32_t> region(n, -1);
-  std::vector<std::int32_t> region_first;  // per region: its first cell
-  std::vector<std::int32_t> region_size;
+  std::vector<std::int32_t> region_size;  // per region, in the order of their first cells
   std::deque<std::int32_t> queue;
   for (std::int32_t s = 0; s < n; ++s) {
     if (region[s] >= 0) continue;
-    const auto r = static_cast<std::int32_t>(region_first.size());
-    region_first.push_back(s);
+    const auto r = static_cast<std::int32_t>(region_size.size());
     region_size.push_back(1);
     region[s] = r;
     if (!level[s]) continue;
@@ -86,7 +84,7 @@ void labelStoreys(FloorAnalysis& f, const std::vector<std::array<std::int32_t, 4
       }
     }
   }
-  const auto regions = static_cast<std::int32_t>(region_first.size());
+  const auto regions = static_cast<std::int32_t>(region_size.size());
   // The cells of each region, and each region's neighbouring regions, in the fill's order.
   std::vector<std::vector<std::int32_t>> members(regions), neighbours(regions);
   for (std::int32_t c = 0; c < n; ++c) {

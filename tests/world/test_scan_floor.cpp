@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "support/validation_message.h"
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
@@ -203,14 +204,7 @@ TEST(ScanFloorTest, FloorNoiseWithinTheToleranceIsNotAStepField) {
 }
 
 TEST(ScanFloorTest, BadSettingsNameTheKey) {
-  const auto message = [](const ScanFloorConfig& c) {
-    try {
-      c.validate();
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto message = [](const ScanFloorConfig& v) { return test::validationMessage(v); };
   ScanFloorConfig c;
   c.noise_m = -0.1;
   EXPECT_NE(message(c).find("source.floor.noise_m"), std::string::npos) << message(c);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "support/validation_message.h"
 #include <gtest/gtest.h>
 
 #include "gg/common/error.h"
@@ -164,14 +165,7 @@ TEST(StoreysTest, TheTwoStoreyOfficeIsClimbedByItsRampNotItsStairs) {
 
 TEST(StoreysTest, SlabsAndBasesAreValidatedWithTheElementNamed) {
   WorldSpec spec = config::loadWorldSpec(kWorlds + "unit/two_decks.yaml");
-  const auto message = [](const WorldSpec& s) {
-    try {
-      s.validate();
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto message = [](const WorldSpec& v) { return test::validationMessage(v); };
   WorldSpec bad = spec;
   bad.slabs[0].openings[0].min = Vec2(30.0, 1.0);
   bad.slabs[0].openings[0].max = Vec2(31.0, 2.0);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "support/validation_message.h"
 #include <gtest/gtest.h>
 
 #include "gg/common/error.h"
@@ -93,14 +94,7 @@ TEST(TerrainTest, PrimitivesStandOnTheTerrainAndTheFloorIsReachableAcrossIt) {
 }
 
 TEST(TerrainTest, BadTerrainSettingsNameTheKey) {
-  const auto message = [](const WorldSpec& s) {
-    try {
-      s.validate();
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto message = [](const WorldSpec& v) { return test::validationMessage(v); };
   TerrainSpec t;
   t.slope = Vec2(0.8, 0.0);
   EXPECT_NE(message(field(t)).find("floor.slope"), std::string::npos);

@@ -107,7 +107,7 @@ class CoverageMeter {
   double column_area_m2_ = 0.0;
   double footprint_radius_ = 0.0;
   double sensor_height_ = 0.0;
-  double layer_gap_ = 0.0;  // cells of one column are at least this far apart in height
+  double layer_gap_ = 0.0;  // world::FloorAnalysis::layer_gap
   Aabb bounds_;
 };
 

@@ -44,6 +44,10 @@ struct FloorAnalysis {
   std::vector<std::int32_t> column_first;
   /// Per cell: the next cell of the same column, or -1.
   std::vector<std::int32_t> next_in_column;
+  /// The least height between two cells of one column: the body's top (ground clearance + body
+  /// height), the gap between two floors the robot could stand on. A robot whose ground lies
+  /// within it of a cell's stands on that cell's storey.
+  double layer_gap = 0.0;
   // The per-column views below show one cell per column: the first one the fill reached, which is
   // the only one in a world without stacked floor.
   /// What a column shows, for pictures: at its own ground where reachable, else at the start's
