@@ -93,7 +93,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake)
 # never include OMPL: the local stage's OMPL objects live behind planners/local_stage.h.
 gg_add_library(explore
   SOURCES explore/coverage_meter.cpp explore/explore_config.cpp explore/global_graph.cpp
-          explore/robot_driver.cpp explore/frontiers.cpp explore/explorer.cpp
+          explore/robot_driver.cpp explore/frontiers.cpp explore/floor_edges.cpp explore/explorer.cpp
           explore/explorer_run.cpp explore/explorer_frontiers.cpp
           explore/contact_sensing.cpp explore/frontier_target.cpp
           explore/relocation_attempts.cpp explore/explore_output.cpp

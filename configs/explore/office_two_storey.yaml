@@ -6,3 +6,7 @@ world: ../worlds/office_two_storey.yaml
 seed: 1
 gain:
   method: graph     # graph | unknown
+loop:
+  # The floor edges of the other levels are targets too (decision 0018): without them the robot
+  # never climbs a ramp whose surface it saw only in the rings its rising beams draw.
+  floor_frontiers: true

@@ -104,6 +104,7 @@ Section loop(const explore::LoopConfig& l) {
       .flag("end_without_frontiers", l.end_without_frontiers)
       .flag("frontier_approach", l.frontier_approach)
       .flag("reach_plan", l.reach_plan)
+      .flag("floor_frontiers", l.floor_frontiers)
       .whole("reach_attempts", l.reach_attempts)
       .real("reach_radius_m", l.reach_radius_m)
       .real("candidate_refresh_m", l.candidate_refresh_m)

@@ -1,6 +1,7 @@
 // Explorer::Impl: what the global stage tries at a frontier before it gives the frontier up
 // (the frontier approach, the reach plan), and the giving up itself.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "explorer_impl.h"
@@ -24,7 +25,7 @@ bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
     if ((f.position - sensor).head<2>().squaredNorm() > r2) continue;
     const bool approached =
         std::any_of(approached_frontiers.begin(), approached_frontiers.end(),
-                    [&](const Vec2& a) { return (a - f.position.head<2>()).norm() < 1e-6; });
+                    [&](const Vec3& a) { return (a - f.position).norm() < 1e-6; });
     if (approached || Frontiers::visible(*map, sensor, f.position)) continue;
     for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
       if (static_cast<int>(i) == tree.root || tree.path_predecessor[i] < 0) continue;
@@ -36,7 +37,7 @@ bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
     }
   }
   if (best < 0) return false;
-  approached_frontiers.push_back(target.head<2>());
+  approached_frontiers.push_back(target);
   std::vector<Vec3> path;
   for (int v = best; v >= 0; v = tree.path_predecessor[v]) path.push_back(tree.nodes[v].position);
   std::reverse(path.begin(), path.end());
@@ -52,16 +53,15 @@ bool Explorer::Impl::approachFrontier(IterationRecord& rec) {
 bool Explorer::Impl::reachFrontier(const Vec3& f, IterationRecord* rec) {
   if (!config.loop.reach_plan) return false;
   const double radius = config.loop.reach_radius_m;
-  const auto tried = [&](const Vec2& p) {
-    return std::any_of(reach_tried.begin(), reach_tried.end(),
-                       [&](const Vec2& q) { return (q - p).norm() <= radius; });
+  const auto tried = [&](const Vec3& p) {
+    return std::any_of(reach_tried.begin(), reach_tried.end(), [&](const Vec3& q) {
+      return (q - p).head<2>().norm() <= radius && std::abs(q.z() - p.z()) <= Frontiers::kCleanDz;
+    });
   };
   // A frontier the robot already stands by is one that no position near it shows: planning a
   // way there would drive nowhere.
-  if ((f - sensor).head<2>().norm() <= radius + map->resolution() || tried(f.head<2>())) {
-    return false;
-  }
-  reach_tried.push_back(f.head<2>());
+  if ((f - sensor).head<2>().norm() <= radius + map->resolution() || tried(f)) return false;
+  reach_tried.push_back(f);
   map->updateInner();  // FCL prunes its descent on inner nodes
   ++result.reach_plans;
   const planners::ReachPlan plan =
@@ -139,10 +139,10 @@ bool Explorer::Impl::reachFrontiersHere(IterationRecord& rec) {
   return false;
 }
 
-void Explorer::Impl::giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none) {
+void Explorer::Impl::giveUpFrontier(const Vec3& at, const char* reason, bool record_if_none) {
   const std::size_t removed = frontiers.clean(at);
   if (removed == 0 && !record_if_none) return;
-  result.given_up_frontiers.push_back({t, at, removed, reason});
+  result.given_up_frontiers.push_back({t, at.head<2>(), removed, reason});
 }
 
 }  // namespace gg::explore

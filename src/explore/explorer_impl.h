@@ -85,9 +85,10 @@ struct Explorer::Impl {
   // first (their representative: the member nearest to the robot), before the global stage's
   // clean gives them up; false when no way to any was found.
   bool reachFrontiersHere(IterationRecord& rec);
-  // Gives up the frontier cluster at `at` for good and records it with `reason` (unless it
-  // removed no frontier and `record_if_none` is false: the global stage's clean at the robot).
-  void giveUpFrontier(const Vec2& at, const char* reason, bool record_if_none = true);
+  // Gives up the frontier cluster at `at` (its level: Frontiers::clean) for good and records it
+  // with `reason` (unless it removed no frontier and `record_if_none` is false: the global stage's
+  // clean at the robot).
+  void giveUpFrontier(const Vec3& at, const char* reason, bool record_if_none = true);
   // Drives back to the start along the global graph (LoopConfig::return_home).
   std::optional<Termination> returnHome();
   void finish(Termination why);
@@ -126,12 +127,13 @@ struct Explorer::Impl {
   int no_gain_windows = 0;
   int root_node = -1;  // the global node of the last local graph's root
   // The frontier the last frontier relocation drives to, if it was one.
-  std::optional<Vec2> relocation_frontier;
-  // Frontiers (x/y) the global stage has approached (LoopConfig::frontier_approach): once each.
-  std::vector<Vec2> approached_frontiers;
-  // The reach plan's planner and the frontiers (x/y) it has planned for, once each.
+  std::optional<Vec3> relocation_frontier;
+  // Frontiers the global stage has approached (LoopConfig::frontier_approach): once each.
+  std::vector<Vec3> approached_frontiers;
+  // The reach plan's planner and the frontiers it has planned for, once each (per level: a
+  // frontier on the deck above one planned for is another).
   std::unique_ptr<planners::ReachPlanner> reach_planner;
-  std::vector<Vec2> reach_tried;
+  std::vector<Vec3> reach_tried;
   // The path index of the waypoint the robot was driving to when a step was last refused.
   std::size_t blocked_index = 0;
   // Relocation attempts that ended short of or at each target.

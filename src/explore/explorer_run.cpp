@@ -164,10 +164,10 @@ std::optional<std::pair<Candidate, std::vector<int>>> Explorer::Impl::frontierRe
   const FrontierChoice choice = chooseFrontierTarget(
       graph, list, from, min_distance, c,
       [&](const Vec3& n, const Vec3& f) { return Frontiers::visible(*map, n, f); });
-  for (const Vec2& p : choice.give_up) giveUpFrontier(p, "no_graph_node_within_reach");
+  for (const Vec3& p : choice.give_up) giveUpFrontier(p, "no_graph_node_within_reach");
   if (!choice.target) return std::nullopt;
   const Frontiers::Frontier& f = list[choice.target->frontier];
-  relocation_frontier = f.position.head<2>();
+  relocation_frontier = f.position;
   return std::make_pair(Candidate{choice.target->node, f.iteration, 0.0},
                         graph.shortestPath(from, choice.target->node));
 }
@@ -176,13 +176,26 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   const auto t0 = Clock::now();
   // The local stage has just looked around the robot and found nothing worth driving to.
   graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
+  if (config.loop.floor_frontiers) {
+    // The other levels' frontiers in the window (floor_edges.h): only here, where the robot's
+    // own level has nothing left nearby, as the column walks cost a scan's time.
+    const map::RobotConfig& r = config.robot;
+    const Vec3 half = config.gain.window_half_extent_m;
+    frontiers.addFloorEdges(
+        *map, sensor, sensor.z() - r.sensor_height, half.head<2>(), half.z(),
+        {r.sensor_height, r.max_step, r.ground_clearance + r.body_height},
+        [&](const Vec3& p) {
+          return classifier->classify(p, pose.yaw).state == map::StateClass::kFree;
+        },
+        rec.iteration);
+  }
   // Before the frontiers here are given up: one the local graph can see from a node the robot
   // has not driven to is approached first (LoopConfig::frontier_approach), at a watchdog escape
   // too (the frontier may be what the watchdog is waiting for).
   if (approachFrontier(rec)) return std::nullopt;
   // And a frontier here that the graph could not get to is planned for once before it goes.
   if (reachFrontiersHere(rec)) return std::nullopt;
-  giveUpFrontier(sensor.head<2>(), "no_viewpoint_here", /*record_if_none=*/false);
+  giveUpFrontier(sensor, "no_viewpoint_here", /*record_if_none=*/false);
   relocation_frontier.reset();
   const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
   // No frontier left anywhere and no coverage gain for a watchdog period: explored out. A
@@ -241,8 +254,8 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
 
 void Explorer::Impl::afterRelocation(Drive d, const Candidate& target, const std::vector<int>& path,
                                      IterationRecord& rec) {
-  const Vec2 goal =
-      relocation_frontier ? *relocation_frontier : graph.nodes()[target.node].head<2>();
+  const Vec2 goal = relocation_frontier ? Vec2(relocation_frontier->head<2>())
+                                        : Vec2(graph.nodes()[target.node].head<2>());
   const AfterRelocation then = attempts.afterDrive(d, goal, relocation_frontier.has_value());
   if (then.remove_refused_edge && blocked_index >= 1 && blocked_index < path.size()) {
     graph.removeEdge(path[blocked_index - 1], path[blocked_index]);
@@ -253,10 +266,10 @@ void Explorer::Impl::afterRelocation(Drive d, const Candidate& target, const std
     // Reached and still a frontier: the graph's nearest node does not see it, and the graph
     // may not reach one that does (a door no exploration node lined up with).
     if (d == Drive::kReached && relocation_frontier) {
-      const Vec2 f = *relocation_frontier;
+      const Vec3 f = *relocation_frontier;
       const std::vector<Frontiers::Frontier> list = frontiers.list();
       const auto it = std::find_if(list.begin(), list.end(), [&](const Frontiers::Frontier& x) {
-        return (x.position.head<2>() - f).norm() < 1e-6;
+        return (x.position - f).norm() < 1e-6;
       });
       if (it != list.end() && reachFrontier(it->position, &rec)) return;
     }

@@ -44,7 +44,7 @@ FrontierChoice chooseFrontierTarget(const GlobalGraph& graph,
                               : graph.nearestWithin(f, config.reach_m, config.max_dz_m, away);
       if (strict && node < 0) continue;  // left to the second pass
       if (node < 0) {
-        out.give_up.push_back(f.head<2>());
+        out.give_up.push_back(f);
         continue;
       }
       const double d = (graph.nodes()[node].head<2>() - robot).norm();

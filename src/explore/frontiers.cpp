@@ -27,10 +27,15 @@ bool Frontiers::isFrontier(const map::OccupancyMap& map, const Vec3& p) const {
   return free;
 }
 
-bool Frontiers::nearCleaned(const Vec2& p) const {
+std::pair<std::int64_t, std::int64_t> Frontiers::edgeKey(const Vec3& p) const {
+  return {key(p), static_cast<std::int64_t>(std::llround(p.z() - edge_shape_.sensor_height))};
+}
+
+bool Frontiers::nearCleaned(const Vec3& p) const {
   const double r2 = clean_radius_ * clean_radius_;
-  return std::any_of(cleaned_.begin(), cleaned_.end(),
-                     [&](const Vec2& c) { return (c - p).squaredNorm() <= r2; });
+  return std::any_of(cleaned_.begin(), cleaned_.end(), [&](const Vec3& c) {
+    return (c - p).head<2>().squaredNorm() <= r2 && std::abs(c.z() - p.z()) <= kCleanDz;
+  });
 }
 
 void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const Vec2& half,
@@ -38,6 +43,10 @@ void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const V
   // A frontier that is no longer one is dropped; its cell may find another voxel below.
   for (auto it = frontiers_.begin(); it != frontiers_.end();) {
     it = isFrontier(map, it->second.position) ? std::next(it) : frontiers_.erase(it);
+  }
+  for (auto it = floor_edges_.begin(); it != floor_edges_.end();) {
+    it =
+        isFloorEdge(map, it->second.position, edge_shape_) ? std::next(it) : floor_edges_.erase(it);
   }
   const int nx = static_cast<int>(std::floor(half.x() / lattice_));
   const int ny = static_cast<int>(std::floor(half.y() / lattice_));
@@ -50,7 +59,7 @@ void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const V
   for (int j = -ny; j <= ny; ++j) {
     for (int i = -nx; i <= nx; ++i) {
       const Vec3 c(x0 + i * lattice_, y0 + j * lattice_, center.z());
-      if (frontiers_.count(key(c)) > 0 || nearCleaned(c.head<2>())) continue;
+      if (frontiers_.count(key(c)) > 0 || nearCleaned(c)) continue;
       for (int v = 0; v < sub * sub; ++v) {
         const Vec3 p = c + Vec3((v % sub + 0.5) * lattice_ / sub - 0.5 * lattice_,
                                 (v / sub + 0.5) * lattice_ / sub - 0.5 * lattice_, 0.0);
@@ -63,24 +72,44 @@ void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const V
   }
 }
 
-std::size_t Frontiers::clean(const Vec2& p) {
+void Frontiers::addFloorEdges(const map::OccupancyMap& map, const Vec3& center, double ground,
+                              const Vec2& half, double dz, const FloorEdgeShape& shape,
+                              const std::function<bool(const Vec3&)>& stands, int iteration) {
+  edge_shape_ = shape;
+  const Vec2 c = center.head<2>();
+  findFloorEdges(map, c - half, c + half, ground - dz, ground + dz, ground, shape,
+                 [&](const Vec3& p) {
+                   const auto k = edgeKey(p);
+                   if (floor_edges_.count(k) > 0 || nearCleaned(p) || !stands(p)) return;
+                   floor_edges_.emplace(k, Frontier{p, iteration, true});
+                 });
+}
+
+std::size_t Frontiers::clean(const Vec3& p) {
   cleaned_.push_back(p);
-  const double r2 = clean_radius_ * clean_radius_;
-  const std::size_t before = frontiers_.size();
+  const std::size_t before = size();
+  const auto near = [&](const Frontier& f) {
+    return (f.position - p).head<2>().squaredNorm() <= clean_radius_ * clean_radius_ &&
+           std::abs(f.position.z() - p.z()) <= kCleanDz;
+  };
   for (auto it = frontiers_.begin(); it != frontiers_.end();) {
-    it = (it->second.position.head<2>() - p).squaredNorm() <= r2 ? frontiers_.erase(it)
-                                                                 : std::next(it);
+    it = near(it->second) ? frontiers_.erase(it) : std::next(it);
   }
-  return before - frontiers_.size();
+  for (auto it = floor_edges_.begin(); it != floor_edges_.end();) {
+    it = near(it->second) ? floor_edges_.erase(it) : std::next(it);
+  }
+  return before - size();
 }
 
 std::size_t Frontiers::neighbours(const Vec2& p, double radius) const {
   const double r2 = radius * radius;
   std::size_t n = 0;
-  for (const auto& [k, f] : frontiers_) {
+  const auto count = [&](const Frontier& f) {
     const double d2 = (f.position.head<2>() - p).squaredNorm();
     if (d2 > 0.0 && d2 <= r2) ++n;
-  }
+  };
+  for (const auto& [k, f] : frontiers_) count(f);
+  for (const auto& [k, f] : floor_edges_) count(f);
   return n;
 }
 
@@ -130,6 +159,7 @@ bool Frontiers::visible(const map::OccupancyMap& map, const Vec3& from, const Ve
 std::vector<Frontiers::Frontier> Frontiers::list() const {
   std::vector<Frontier> out;
   for (const auto& [k, f] : frontiers_) out.push_back(f);
+  for (const auto& [k, f] : floor_edges_) out.push_back(f);
   std::stable_sort(out.begin(), out.end(),
                    [](const Frontier& a, const Frontier& b) { return a.iteration > b.iteration; });
   return out;

@@ -1,5 +1,6 @@
 // The exploration loop end to end on a small world at an odd floor height: it completes, covers
 // the world without collisions, is deterministic, and stops when asked.
+#include <algorithm>
 #include <atomic>
 #include <optional>
 
@@ -155,6 +156,31 @@ TEST(Explorer, AWayToAFrontierTheGraphDidNotGetToIsPlannedBeforeItIsGivenUp) {
   EXPECT_LT(off.coverage.observedFraction(), 0.1);
   EXPECT_EQ(off.termination, Termination::kNoCandidates);
   EXPECT_EQ(off.reach_plans, 0);
+}
+
+// Issue #23: a ramp climb in the loop. The garage's first ramp, seen from the ground floor only
+// in the rings its rising beams draw, holds no sensor-height frontier and no gain; with the
+// floor edges (LoopConfig::floor_frontiers, on in the garage's config) the global stage drives
+// up it (Graph Gain, seed 1: sensor above 2 m, the ramp's upper half, at 147 s); without them
+// the robot never leaves the ground floor's level. (Not asserted: the run has collisions, the
+// ground truth refusing a step over the ramp's side, which the robot's map, its surface seen
+// in rings, assumes level; issue 23 keeps that open.)
+TEST(Explorer, FloorEdgesTakeTheRobotUpARampItSawOnlyInRings) {
+  Loaded l = load(gain::GainMethod::kGraph, std::string(GG_CONFIGS_DIR) + "/explore/garage.yaml");
+  ExploreConfig& c = l.config;
+  ASSERT_TRUE(c.loop.floor_frontiers);
+  c.loop.max_sim_time_s = 200.0;
+  const auto highest = [](const ExploreResult& r) {
+    double z = -1e9;
+    for (const TrajectorySample& s : r.trajectory) z = std::max(z, s.sensor.z());
+    return z;
+  };
+  const ExploreResult on = Explorer(l.truth, c).run();
+  EXPECT_GT(highest(on), 2.0);
+  c.loop.floor_frontiers = false;
+  const ExploreResult off = Explorer(l.truth, c).run();
+  EXPECT_LT(highest(off), 1.0);
+  EXPECT_EQ(off.termination, Termination::kNoCandidates);
 }
 
 TEST(Explorer, SameConfigAndSeedGiveTheSameRun) {

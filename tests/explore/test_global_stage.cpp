@@ -110,8 +110,8 @@ TEST(FrontierTarget, AClusterNoNodeReachesIsGivenUp) {
   const FrontierChoice none = chooseFrontierTarget(g, f, 0, 0.0, config(), kSeesAll);
   EXPECT_FALSE(none.target.has_value());
   ASSERT_EQ(none.give_up.size(), 2u);
-  EXPECT_EQ(none.give_up[0], Vec2(40.0, 0.0));
-  EXPECT_EQ(none.give_up[1], Vec2(-6.0, 0.0));
+  EXPECT_EQ(none.give_up[0].head<2>(), Vec2(40.0, 0.0));
+  EXPECT_EQ(none.give_up[1], Vec3(-6.0, 0.0, kZ + 3.0));
 }
 
 TEST(FrontierTarget, OnlyNodesBeyondTheCleanRadiusReachAFrontier) {

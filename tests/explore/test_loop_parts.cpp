@@ -285,7 +285,7 @@ TEST(Frontiers, FindsUnknownNextToFreeAndNotNextToOccupied) {
   EXPECT_FALSE(Frontiers::visible(map, Vec3(4.0, 5.0, z), Vec3(5.25, 8.0, z)));  // wall between
   // Cleaning gives up on the frontiers near a point for good.
   const std::size_t before = f.size();
-  f.clean(Vec2(5.2, 1.0));
+  f.clean(Vec3(5.2, 1.0, z));
   EXPECT_LT(f.size(), before);
   for (const Frontiers::Frontier& p : f.list()) {
     EXPECT_GT((p.position.head<2>() - Vec2(5.2, 1.0)).norm(), 3.0);

@@ -72,6 +72,14 @@ struct LoopConfig {
   /// the robot drives a way found. A 0.9 m door that no exploration node happened to line up
   /// with kept the robot in its start office (office world, seed 4: 3.4 %). false: no plan.
   bool reach_plan = true;
+  /// Floor edges (floor_edges.h, decision 0018): each global iteration also looks for the
+  /// frontiers of the other levels in the window (observed floor ending in unobserved floor
+  /// with room for the body, off the robot's own floor), so a ramp whose surface the robot saw
+  /// only in rings is a target. Off by default: on single-storey worlds the edges of steps,
+  /// platforms and slopes made runs slower (railing room, Graph Gain, seed 1: 30.0 -> 67.1 s;
+  /// outdoor, 600 s: 96.8 -> 73.8 %); the multi-storey explore configs turn it on (without it
+  /// the robot never climbs a ramp it has not seen whole: garage, issue 23).
+  bool floor_frontiers = false;
   int reach_attempts = 4000;
   double reach_radius_m = 1.0;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the

@@ -32,9 +32,9 @@ struct FrontierTarget {
 /// What chooseFrontierTarget() decides.
 struct FrontierChoice {
   std::optional<FrontierTarget> target;  ///< nullopt: no cluster qualifies.
-  /// Representatives (x/y) of the clusters no node can reach, for Frontiers::clean(): the
-  /// caller gives them up for good.
-  std::vector<Vec2> give_up;
+  /// Representatives of the clusters no node can reach, for Frontiers::clean(): the caller
+  /// gives them up for good.
+  std::vector<Vec3> give_up;
 };
 
 /// The global stage's frontier relocation: the frontier cluster nearest along the global graph

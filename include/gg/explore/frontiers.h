@@ -2,10 +2,13 @@
 #define GG_EXPLORE_FRONTIERS_H_
 
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "gg/common/types.h"
+#include "gg/explore/floor_edges.h"
 #include "gg/map/occupancy_map.h"
 
 namespace gg::explore {
@@ -16,8 +19,12 @@ namespace gg::explore {
 /// depend on the deciding gain, so both methods relocate to the same kind of target.
 ///
 /// Frontiers are kept by lattice cell and re-validated at every update; a frontier the global
-/// stage gave up on is "cleaned", and frontiers within `clean_radius` of a cleaned one are
-/// ignored from then on (DSVP's isCleanedFrontier).
+/// stage gave up on is "cleaned", and frontiers within `clean_radius` (x/y) of a cleaned one and
+/// within kCleanDz of its height are ignored from then on (DSVP's isCleanedFrontier, per level:
+/// giving up the ground floor under a deck gives up nothing on the deck).
+///
+/// Besides them it keeps the floor edges of the other levels (floor_edges.h, addFloorEdges()):
+/// one per lattice cell and level, re-validated at every update too, cleaned the same way.
 class Frontiers {
  public:
   /// @param lattice spacing of the candidate lattice (DSVP indoor: 0.5 m; default 0.8 m).
@@ -26,19 +33,33 @@ class Frontiers {
   /// Drops frontiers that are no longer frontiers and adds those in the x/y box of `half`
   /// around `center`, at height `sensor_z`; `iteration` stamps new ones.
   void update(const map::OccupancyMap& map, const Vec3& center, const Vec2& half, int iteration);
-  /// Gives up on the frontiers within the clean radius of `p` (x/y), for good; returns how many
-  /// known frontiers that removed.
-  std::size_t clean(const Vec2& p);
+  /// Adds the floor edges (findFloorEdges()) in the x/y box of `half` around `center` whose
+  /// ground lies within `dz` of `ground` but off the robot's floor at `ground`, and where
+  /// `stands(sensor position)` says the robot can stand (the loop asks its classifier: the top
+  /// of a car's side or a wall is an edge of observed "floor" too); `iteration` stamps new ones.
+  /// `shape` also re-validates them from then on.
+  void addFloorEdges(const map::OccupancyMap& map, const Vec3& center, double ground,
+                     const Vec2& half, double dz, const FloorEdgeShape& shape,
+                     const std::function<bool(const Vec3&)>& stands, int iteration);
+  /// Gives up on the frontiers (floor edges included) within the clean radius of `p` (x/y) and
+  /// kCleanDz of its height, for good; returns how many known frontiers that removed.
+  std::size_t clean(const Vec3& p);
+  /// Height (m) within which a cleaned point gives up frontiers: a level, not a storey.
+  static constexpr double kCleanDz = 1.0;
   /// The clean radius (m).
   double cleanRadius() const { return clean_radius_; }
 
   struct Frontier {
     Vec3 position;
     int iteration;
+    bool floor_edge = false;  ///< A floor edge (floor_edges.h), not a sensor-height frontier.
   };
-  /// The frontiers, newest first (ties: lattice order), cleaned ones excluded.
+  /// The frontiers, newest first (ties: lattice order, the sensor-height ones before the floor
+  /// edges), cleaned ones excluded.
   std::vector<Frontier> list() const;
-  std::size_t size() const { return frontiers_.size(); }
+  std::size_t size() const { return frontiers_.size() + floor_edges_.size(); }
+  /// How many of them are floor edges.
+  std::size_t floorEdges() const { return floor_edges_.size(); }
   /// How many other frontiers lie within `radius` (x/y) of `p` (DSVP keeps a global frontier
   /// only with company within 5 m: a lone one is a hole the LiDAR left in a wall or floor).
   std::size_t neighbours(const Vec2& p, double radius) const;
@@ -54,13 +75,17 @@ class Frontiers {
 
  private:
   bool isFrontier(const map::OccupancyMap& map, const Vec3& p) const;
-  bool nearCleaned(const Vec2& p) const;
+  bool nearCleaned(const Vec3& p) const;
   std::int64_t key(const Vec3& p) const;
+  // A floor edge's cell: its lattice cell and its level (ground height in metres, rounded).
+  std::pair<std::int64_t, std::int64_t> edgeKey(const Vec3& p) const;
 
   double lattice_;
   double clean_radius_;
   std::map<std::int64_t, Frontier> frontiers_;
-  std::vector<Vec2> cleaned_;
+  std::map<std::pair<std::int64_t, std::int64_t>, Frontier> floor_edges_;
+  FloorEdgeShape edge_shape_;
+  std::vector<Vec3> cleaned_;
 };
 
 }  // namespace gg::explore
