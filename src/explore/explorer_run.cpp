@@ -181,6 +181,7 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
     // own level has nothing left nearby, as the column walks cost a scan's time.
     const map::RobotConfig& r = config.robot;
     const Vec3 half = config.gain.window_half_extent_m;
+    map->updateInner();  // the classifier's FCL check prunes its descent on inner nodes
     frontiers.addFloorEdges(
         *map, sensor, sensor.z() - r.sensor_height, half.head<2>(), half.z(),
         {r.sensor_height, r.max_step, r.ground_clearance + r.body_height},
