@@ -10,7 +10,8 @@ namespace {
 
 constexpr double kFace = 1e-3;  // heights on a voxel's faces belong to it
 
-// Calls fn(cell) for every cell of `e` whose centre lies within `radius` of (x, y).
+// Calls fn(cell, centre x, centre y) for every cell of `e` whose centre lies within `radius` of
+// (x, y).
 template <typename Fn>
 void forEachCellWithin(const TerrainEvidence& e, double x, double y, double radius, Fn&& fn) {
   const std::int64_t ix0 = e.index(x - radius), ix1 = e.index(x + radius);
@@ -20,7 +21,7 @@ void forEachCellWithin(const TerrainEvidence& e, double x, double y, double radi
     const double dx = e.centre(ix) - x;
     for (std::int64_t iy = iy0; iy <= iy1; ++iy) {
       const double dy = e.centre(iy) - y;
-      if (dx * dx + dy * dy <= r2) fn(e.at(ix, iy));
+      if (dx * dx + dy * dy <= r2) fn(e.at(ix, iy), e.centre(ix), e.centre(iy));
     }
   }
 }
@@ -51,14 +52,14 @@ std::optional<double> footprintFloor(const TerrainEvidence& e, double x, double 
   thread_local std::vector<float> floor_hits;
   floor_hits.clear();
   const double bottom = bandBottom(ground, voxel, max_step);
-  forEachCellWithin(e, x, y, footprint, [&](const TerrainEvidence::Cell& c) {
+  forEachCellWithin(e, x, y, footprint, [&](const TerrainEvidence::Cell& c, double, double) {
     if (c.hit_min >= bottom && c.hit_min <= ground + kFace) floor_hits.push_back(c.hit_min);
   });
   return lowerQuartile(floor_hits);
 }
 
 bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, double radius,
-              double ground, double voxel, double max_step) {
+              double ground, double voxel, double max_step, const SolidBetween& solid_between) {
   // No pass below the floor anywhere near: the common case, decided from the tiles alone (the
   // floor found below is at most ground + kFace).
   const Vec2 lo(x - radius, y - radius), hi(x + radius, y + radius);
@@ -67,13 +68,15 @@ bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, do
   if (!floor) return false;
   const double floor_z = *floor;
   bool drop = false;
-  forEachCellWithin(e, x, y, radius, [&](const TerrainEvidence::Cell& c) {
+  forEachCellWithin(e, x, y, radius, [&](const TerrainEvidence::Cell& c, double cx, double cy) {
     if (drop || !(c.pass_min < floor_z - kDropEvidenceDepth)) return;
     // A return within a step below the floor is ground the robot may step down to (the lower
     // side of a small step, seen once the ray that passed over the edge's shadow hit it).
     const bool floor_seen = c.hit_min >= floor_z - max_step - kDropEvidenceDepth &&
                             c.hit_min <= floor_z + kDropEvidenceDepth;
-    drop = !floor_seen;
+    // A pass under a slab is the storey below's (the garage's middle deck beside the ramp's top
+    // read as a drop from the ground floor's passes).
+    drop = !floor_seen && !(solid_between && solid_between(cx, cy, c.pass_min, floor_z));
   });
   return drop;
 }
@@ -99,18 +102,19 @@ bool mayHit(const TerrainEvidence::DiscReturns& under, const RobotConfig& robot,
 
 EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
                                 const RobotConfig& robot, double clearance, double ground,
-                                double voxel, bool uneven) {
+                                double voxel, bool uneven, const SolidBetween& solid_between) {
   EvidenceVerdict out;
   if (evidence.empty()) return out;
   const double footprint = robot.footprintRadius();
-  if (dropNear(evidence, x, y, footprint, footprint + clearance, ground, voxel, robot.max_step)) {
+  if (dropNear(evidence, x, y, footprint, footprint + clearance, ground, voxel, robot.max_step,
+               solid_between)) {
     out.reason = StateReason::kDrop;
     return out;
   }
   if (!uneven) return out;
   const double bottom = bandBottom(ground, voxel, robot.max_step);
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  forEachCellWithin(evidence, x, y, footprint, [&](const TerrainEvidence::Cell& c) {
+  forEachCellWithin(evidence, x, y, footprint, [&](const TerrainEvidence::Cell& c, double, double) {
     if (c.hit_min < bottom || c.hit_min > ground + kFace) return;
     lo = std::min(lo, c.hit_min);
     hi = std::max(hi, c.hit_min);

@@ -1,6 +1,8 @@
 #ifndef GG_MAP_DROP_EVIDENCE_H_
 #define GG_MAP_DROP_EVIDENCE_H_
 
+#include <functional>
+
 #include "gg/map/robot_config.h"
 #include "gg/map/state_classifier.h"
 #include "gg/map/terrain_evidence.h"
@@ -11,6 +13,11 @@ namespace gg::map::detail {
 /// floor there (m), and the height tolerance of the exact spread rule. The simulated LiDAR has no
 /// range noise; this absorbs the float rounding of the rays.
 constexpr double kDropEvidenceDepth = 0.01;
+
+/// Whether the robot's map holds an occupied voxel between the heights `z_lo` and `z_hi` (both
+/// excluded, with the voxels holding them) in its column at (x, y) (map frame): a deck's slab
+/// between a ray that passed over the floor below and the deck's floor.
+using SolidBetween = std::function<bool(double x, double y, double z_lo, double z_hi)>;
 
 /// What the terrain evidence says of a footprint the voxels accept.
 struct EvidenceVerdict {
@@ -29,14 +36,16 @@ struct EvidenceVerdict {
 ///   verdict. Not the highest, because the quantised ground is the highest voxel top under the
 ///   footprint, which may be a platform's edge the footprint only touches, and the cells at an
 ///   obstacle's foot hold returns on its side; not the lowest, because a rim's cells may hold
-///   returns on the pit's wall below it.
+///   returns on the pit's wall below it. The evidence keeps one lowest pass per cell, so on a deck
+///   above an observed floor every cell was passed over far below; a pass that `solid_between`
+///   (when set) says a solid voxel separates from the floor is the floor below's, not a drop.
 /// - **Rough terrain** (only when `uneven`: the voxels show columns of different heights or a
 ///   step from the reference): the lowest returns of the cells within the footprint radius that
 ///   lie within the voxel search's reach below `ground` spread beyond the step or slope limit
 ///   (RobotConfig::terrainTooRough with kDropEvidenceDepth as the tolerance).
 EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
                                 const RobotConfig& robot, double clearance, double ground,
-                                double voxel, bool uneven);
+                                double voxel, bool uneven, const SolidBetween& solid_between = {});
 
 /// The terrain evidence's body check of the robot standing at (x, y) (map frame) on the map's
 /// quantised ground `ground`: true when a cell whose square the footprint disc overlaps holds a

@@ -104,8 +104,21 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
   // evidence's alone: the spread rule always runs.
   const bool uneven =
       map_.config().exact_footprint || t.spread > 1e-9 || std::abs(t.ground_z - ref) > 1e-9;
-  const detail::EvidenceVerdict v = detail::evidenceVerdict(
-      *evidence, x, y, robot_, map_.config().drop_clearance, t.ground_z, map_.resolution(), uneven);
+  // A deck's slab between a pass over the floor below and the deck's floor (map frame, as the
+  // octree): the storey below's ray, not a drop.
+  const detail::SolidBetween slab = [this](double cx, double cy, double lo, double hi) {
+    const octomap::OcTree& tree = *map_.octree();
+    const octomap::key_type kx = tree.coordToKey(cx), ky = tree.coordToKey(cy);
+    const int k_hi = tree.coordToKey(hi);
+    for (int kz = tree.coordToKey(lo) + 1; kz < k_hi; ++kz) {
+      const auto key = octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(kz));
+      if (cell(key) == CellState::kOccupied) return true;
+    }
+    return false;
+  };
+  const detail::EvidenceVerdict v =
+      detail::evidenceVerdict(*evidence, x, y, robot_, map_.config().drop_clearance, t.ground_z,
+                              map_.resolution(), uneven, slab);
   if (v.reason != StateReason::kNone) {
     return {StateClass::kOccupied, t.ground_z, v.reason, v.spread};
   }
