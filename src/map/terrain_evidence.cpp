@@ -51,8 +51,20 @@ const TerrainEvidence::Tile* TerrainEvidence::findTile(std::int64_t tx, std::int
   return table_[static_cast<std::size_t>(i * ny_ + j)].get();
 }
 
-TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty, double sensor_z) {
-  if (last_ != nullptr && tx == last_tx_ && ty == last_ty_) return *last_;
+TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty, double sensor_z,
+                                             std::vector<Index>& changed) {
+  const auto rebase = [&](Tile& t) -> Tile& {
+    if (std::abs(sensor_z - t.base_z) <= kRebase) return t;
+    t.cells.fill(Cell{});
+    t.pass_min = std::numeric_limits<float>::infinity();
+    t.bin0 = static_cast<std::int64_t>(std::floor(sensor_z / kBin)) - kBinsBelowSensor;
+    t.base_z = sensor_z;
+    for (std::int64_t a = 0; a < kTile; ++a) {
+      for (std::int64_t b = 0; b < kTile; ++b) changed.push_back({tx * kTile + a, ty * kTile + b});
+    }
+    return t;
+  };
+  if (last_ != nullptr && tx == last_tx_ && ty == last_ty_) return rebase(*last_);
   std::int64_t i = tx - tx0_, j = ty - ty0_;
   if (i < 0 || j < 0 || i >= nx_ || j >= ny_) {
     // Grown to the union with some slack each side, so that a robot driving on seldom grows it.
@@ -81,12 +93,13 @@ TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty, d
   if (!slot) {
     slot = std::make_unique<Tile>();
     slot->bin0 = static_cast<std::int64_t>(std::floor(sensor_z / kBin)) - kBinsBelowSensor;
+    slot->base_z = sensor_z;
     ++tiles_;
   }
   last_ = slot.get();
   last_tx_ = tx;
   last_ty_ = ty;
-  return *slot;
+  return rebase(*slot);
 }
 
 TerrainEvidence::Cell TerrainEvidence::at(std::int64_t ix, std::int64_t iy) const {
@@ -245,7 +258,7 @@ void TerrainEvidence::insertPass(std::int64_t ix, std::int64_t iy, double z, dou
                                  std::vector<Index>& changed) {
   if (!std::isfinite(z) || !std::isfinite(sensor_z)) return;
   const std::int64_t tx = tileOf(ix), ty = tileOf(iy);
-  Tile& t = tile(tx, ty, sensor_z);
+  Tile& t = tile(tx, ty, sensor_z, changed);
   Cell& c = t.cells[static_cast<std::size_t>((ix - tx * kTile) * kTile + (iy - ty * kTile))];
   const float zf = static_cast<float>(z);
   if (!(zf < c.pass_min)) return;
@@ -295,7 +308,7 @@ void TerrainEvidence::insertRay(const Vec3& origin, const Vec3& end, bool hit,
   std::int64_t lx = 0, ly = 0;  // the cell's place in tile t
   const auto enter = [&] {
     const std::int64_t tx = tileOf(ix), ty = tileOf(iy);
-    t = &tile(tx, ty, origin.z());
+    t = &tile(tx, ty, origin.z(), changed);
     lx = ix - tx * kTile;
     ly = iy - ty * kTile;
   };

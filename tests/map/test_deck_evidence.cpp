@@ -13,8 +13,11 @@ namespace gg::map {
 namespace {
 
 // A platform (a ramp's top) at x in [3, 5) m, solid up to 2.8 m; beyond it, x in [5, 8) m, a
-// deck whose floor is at 2.8 m over a floor at 0.1 m. A sensor under the deck at (6.5, 2, 0.85)
-// saw the lower floor (its descending rays passed over the cells under the deck down to 0.1 m);
+// deck whose floor is at 2.8 m over a mezzanine floor at 1.6 m (within TerrainEvidence::kRebase
+// of the deck's sensor, so its passes stay in the evidence: a lower floor farther down is
+// dropped from a tile once the deck's sensor reaches it). A sensor under the deck at (6.5, 2,
+// 2.35) saw the lower floor (its descending rays passed over the cells under the deck down to
+// 1.6 m);
 // a sensor on the platform at (4, 2, 3.55) saw the platform's and the deck's floors (the air
 // above them is set free up to the sensor's slab, as more scans would). With
 // `slab`, the deck's 0.6 m slab below its floor voxel is in the map (as the lower sensor's rising
@@ -27,14 +30,14 @@ OccupancyMap deckMap(bool slab) {
   OccupancyMap map(c);
   std::vector<Vec3> below, above;
   for (double x = 5.05; x < 8.0; x += 0.1) {
-    for (double y = 1.05; y < 3.0; y += 0.1) below.push_back(Vec3(x, y, 0.1));
+    for (double y = 1.05; y < 3.0; y += 0.1) below.push_back(Vec3(x, y, 1.6));
   }
   for (double x = 3.05; x < 8.0; x += 0.1) {
     for (double y = 1.05; y < 3.0; y += 0.1) above.push_back(Vec3(x, y, 2.8));
   }
   // Three scans each, so that single returns pass the occupancy threshold.
   for (int i = 0; i < 3; ++i) {
-    map.insertScan(below, Vec3(6.5, 2.0, 0.85));
+    map.insertScan(below, Vec3(6.5, 2.0, 2.35));
     map.insertScan(above, Vec3(4.0, 2.0, 3.55));
   }
   std::vector<Vec3> solid, air;

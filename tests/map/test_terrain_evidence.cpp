@@ -273,5 +273,26 @@ TEST(DropEvidenceTest, AMapWithoutEvidenceOrReadFromAFileHasNoVerdict) {
   EXPECT_THROW(config.validate(), ConfigError);
 }
 
+// A tile holds the evidence of one level: reached by a ray from a sensor more than kRebase above
+// the one it was set up for (the garage's middle deck over its ground floor), it starts afresh,
+// and its cells are reported changed; a sensor nearer keeps what it holds.
+TEST(TerrainEvidenceTest, ATileStartsAfreshForASensorOnAnotherLevel) {
+  TerrainEvidence e(0.1);
+  std::vector<TerrainEvidence::Index> changed;
+  e.insertRay(Vec3(0.05, 0.05, 0.75), Vec3(1.05, 0.05, 0.0), true, 0.0, changed);
+  ASSERT_FLOAT_EQ(e.at(10, 0).hit_min, 0.0f);
+  ASSERT_LT(e.at(5, 0).pass_min, 0.75f);
+  // 1.2 m higher: the same level as far as the tile is concerned; the lower return stays.
+  e.insertRay(Vec3(0.05, 0.05, 1.95), Vec3(1.05, 0.05, 1.2), true, 0.0, changed);
+  EXPECT_FLOAT_EQ(e.at(10, 0).hit_min, 0.0f);
+  // 2.8 m higher: a deck; the ground floor's evidence goes, the deck's is kept.
+  changed.clear();
+  e.insertRay(Vec3(0.05, 0.05, 3.55), Vec3(1.05, 0.05, 2.8), true, 0.0, changed);
+  EXPECT_FLOAT_EQ(e.at(10, 0).hit_min, 2.8f);
+  EXPECT_GE(e.at(5, 0).pass_min, 2.8f);
+  EXPECT_GE(changed.size(),
+            static_cast<std::size_t>(TerrainEvidence::kTile * TerrainEvidence::kTile));
+}
+
 }  // namespace
 }  // namespace gg::map

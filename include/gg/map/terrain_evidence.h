@@ -50,6 +50,13 @@ class TerrainEvidence {
   static constexpr int kBins = 64;
   /// Bins below the first sensor that reached a tile.
   static constexpr int kBinsBelowSensor = 40;
+  /// A tile reached by a ray from a sensor more than this (m) above or below the sensor it was
+  /// set up for starts afresh for the new one (issue 23): the evidence is of one level, the one
+  /// the robot last looked at it from. A cell's lowest pass and return are a floor's, and a deck
+  /// above an observed floor would otherwise keep the floor's (0 m under the garage's middle
+  /// deck: every pose there a drop, its cars' sides proven free, their returns outside the bins).
+  /// Half a storey, more than a floor's relief within the sensor's range in every shipped world.
+  static constexpr double kRebase = 1.5;
   /// Evidence of one cell; +infinity (or no bit) where there is none.
   struct Cell {
     float pass_min = std::numeric_limits<float>::infinity();  ///< Lowest ray pass (m).
@@ -141,6 +148,7 @@ class TerrainEvidence {
     std::array<Cell, kTile * kTile> cells;
     float pass_min = std::numeric_limits<float>::infinity();
     std::int64_t bin0 = 0;  // global index of the bin of bit 0 (bin i: [i, i + 1) kBin)
+    double base_z = 0.0;    // the sensor height its evidence is of (see kRebase)
   };
   static std::int64_t tileOf(std::int64_t i);
   // Runs visit(ix, iy, cell, bins) for every existing cell of the box [ix0, ix1] x [iy0, iy1],
@@ -151,8 +159,9 @@ class TerrainEvidence {
   // The tile (tx, ty), or null where none is allocated.
   const Tile* findTile(std::int64_t tx, std::int64_t ty) const;
   // The tile (tx, ty), allocated (and the table grown) when missing; a new tile's bins start
-  // kBinsBelowSensor below `sensor_z`.
-  Tile& tile(std::int64_t tx, std::int64_t ty, double sensor_z);
+  // kBinsBelowSensor below `sensor_z`. A tile of a sensor more than kRebase away is cleared and
+  // set up for this one, its cells appended to `changed`.
+  Tile& tile(std::int64_t tx, std::int64_t ty, double sensor_z, std::vector<Index>& changed);
 
   double resolution_;
   // Row-major table of nx_ x ny_ tile pointers; entry (i, j) is tile (tx0_ + i, ty0_ + j).
