@@ -55,7 +55,8 @@ class TerrainEvidence {
   /// the robot last looked at it from. A cell's lowest pass and return are a floor's, and a deck
   /// above an observed floor would otherwise keep the floor's (0 m under the garage's middle
   /// deck: every pose there a drop, its cars' sides proven free, their returns outside the bins).
-  /// Half a storey, more than a floor's relief within the sensor's range in every shipped world.
+  /// Half a storey: more than a floor's relief within the sensor's range in the single-storey
+  /// worlds measured (railing room, office, outdoor, default world: trajectories unchanged).
   static constexpr double kRebase = 1.5;
   /// Evidence of one cell; +infinity (or no bit) where there is none.
   struct Cell {
