@@ -31,11 +31,14 @@ std::pair<std::int64_t, std::int64_t> Frontiers::edgeKey(const Vec3& p) const {
   return {key(p), static_cast<std::int64_t>(std::llround(p.z() - edge_shape_.sensor_height))};
 }
 
+bool Frontiers::withinClean(const Vec3& a, const Vec3& b) const {
+  return (a - b).head<2>().squaredNorm() <= clean_radius_ * clean_radius_ &&
+         std::abs(a.z() - b.z()) <= kCleanDz;
+}
+
 bool Frontiers::nearCleaned(const Vec3& p) const {
-  const double r2 = clean_radius_ * clean_radius_;
-  return std::any_of(cleaned_.begin(), cleaned_.end(), [&](const Vec3& c) {
-    return (c - p).head<2>().squaredNorm() <= r2 && std::abs(c.z() - p.z()) <= kCleanDz;
-  });
+  return std::any_of(cleaned_.begin(), cleaned_.end(),
+                     [&](const Vec3& c) { return withinClean(c, p); });
 }
 
 void Frontiers::update(const map::OccupancyMap& map, const Vec3& center, const Vec2& half,
@@ -88,10 +91,7 @@ void Frontiers::addFloorEdges(const map::OccupancyMap& map, const Vec3& center, 
 std::size_t Frontiers::clean(const Vec3& p) {
   cleaned_.push_back(p);
   const std::size_t before = size();
-  const auto near = [&](const Frontier& f) {
-    return (f.position - p).head<2>().squaredNorm() <= clean_radius_ * clean_radius_ &&
-           std::abs(f.position.z() - p.z()) <= kCleanDz;
-  };
+  const auto near = [&](const Frontier& f) { return withinClean(f.position, p); };
   for (auto it = frontiers_.begin(); it != frontiers_.end();) {
     it = near(it->second) ? frontiers_.erase(it) : std::next(it);
   }

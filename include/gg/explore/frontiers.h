@@ -75,6 +75,8 @@ class Frontiers {
 
  private:
   bool isFrontier(const map::OccupancyMap& map, const Vec3& p) const;
+  // Within the clean radius (x/y) and kCleanDz of each other: what one clean gives up.
+  bool withinClean(const Vec3& a, const Vec3& b) const;
   bool nearCleaned(const Vec3& p) const;
   std::int64_t key(const Vec3& p) const;
   // A floor edge's cell: its lattice cell and its level (ground height in metres, rounded).
