@@ -10,3 +10,8 @@ loop:
   # The floor edges of the other levels are targets too (decision 0018): without them the robot
   # never climbs a ramp whose surface it saw only in the rings its rising beams draw.
   floor_frontiers: true
+map:
+  # A ray that passed below the floor beside a ramp's tread is the shadow of the tread's edge
+  # where the tread below was seen within reach, not a drop (docs/map-and-terrain.md): without
+  # it the robot stopped on the garage's first ramp in 3 runs of 5.
+  step_shadows: true

@@ -61,6 +61,7 @@ void readMap(YamlMap& m, map::MapConfig& c) {
   c.terrain_resolution = m.number("terrain_resolution", c.terrain_resolution);
   c.drop_clearance = m.number("drop_clearance", c.drop_clearance);
   c.exact_footprint = m.boolean("exact_footprint", c.exact_footprint);
+  c.step_shadows = m.boolean("step_shadows", c.step_shadows);
 }
 
 void readLoop(YamlMap& m, explore::LoopConfig& l) {

@@ -83,7 +83,8 @@ Section mapSection(const map::MapConfig& c) {
       .flag("keep_occupied", c.keep_occupied)
       .real("terrain_resolution", c.terrain_resolution)
       .real("drop_clearance", c.drop_clearance)
-      .flag("exact_footprint", c.exact_footprint);
+      .flag("exact_footprint", c.exact_footprint)
+      .flag("step_shadows", c.step_shadows);
   return s;
 }
 

@@ -31,7 +31,8 @@ bool MapConfig::operator==(const MapConfig& o) const {
          clamp_min == o.clamp_min && clamp_max == o.clamp_max &&
          occupancy_threshold == o.occupancy_threshold && max_range == o.max_range &&
          keep_occupied == o.keep_occupied && terrain_resolution == o.terrain_resolution &&
-         drop_clearance == o.drop_clearance && exact_footprint == o.exact_footprint;
+         drop_clearance == o.drop_clearance && exact_footprint == o.exact_footprint &&
+         step_shadows == o.step_shadows;
 }
 
 double RobotConfig::footprintRadius() const {

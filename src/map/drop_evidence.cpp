@@ -58,8 +58,31 @@ std::optional<double> footprintFloor(const TerrainEvidence& e, double x, double 
   return lowerQuartile(floor_hits);
 }
 
+// True when a cell within stepShadowReach(max_step) of cell (ix, iy) holds a return within a
+// step below the floor `floor_z` and no higher than `pass`, the
+// ray's height over (ix, iy): the lower side of a step down, which the rays reached beyond the
+// shadow its edge casts on (ix, iy).
+bool lowerSideSeen(const TerrainEvidence& e, std::int64_t ix, std::int64_t iy, float pass,
+                   double floor_z, double max_step) {
+  const double reach_m = stepShadowReach(max_step);
+  const auto reach = static_cast<std::int64_t>(std::ceil(reach_m / e.resolution()));
+  const double r2 = (reach_m + 1e-9) * (reach_m + 1e-9) / (e.resolution() * e.resolution());
+  const double lo = floor_z - max_step - kDropEvidenceDepth;
+  const double hi = pass + kDropEvidenceDepth;
+  for (std::int64_t jx = ix - reach; jx <= ix + reach; ++jx) {
+    for (std::int64_t jy = iy - reach; jy <= iy + reach; ++jy) {
+      const double dx = static_cast<double>(jx - ix), dy = static_cast<double>(jy - iy);
+      if (dx * dx + dy * dy > r2) continue;
+      const float h = e.at(jx, jy).hit_min;
+      if (h >= lo && h <= hi) return true;
+    }
+  }
+  return false;
+}
+
 bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, double radius,
-              double ground, double voxel, double max_step, const SolidBetween& solid_between) {
+              double ground, double voxel, double max_step, const SolidBetween& solid_between,
+              bool step_shadows) {
   // No pass below the floor anywhere near: the common case, decided from the tiles alone (the
   // floor found below is at most ground + kFace).
   const Vec2 lo(x - radius, y - radius), hi(x + radius, y + radius);
@@ -74,9 +97,12 @@ bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, do
     // side of a small step, seen once the ray that passed over the edge's shadow hit it).
     const bool floor_seen = c.hit_min >= floor_z - max_step - kDropEvidenceDepth &&
                             c.hit_min <= floor_z + kDropEvidenceDepth;
+    if (floor_seen) return;
     // A pass under a slab is the storey below's (the garage's middle deck beside the ramp's top
     // read as a drop from the ground floor's passes).
-    drop = !floor_seen && !(solid_between && solid_between(cx, cy, c.pass_min, floor_z));
+    if (solid_between && solid_between(cx, cy, c.pass_min, floor_z)) return;
+    drop = !(step_shadows &&
+             lowerSideSeen(e, e.index(cx), e.index(cy), c.pass_min, floor_z, max_step));
   });
   return drop;
 }
@@ -102,12 +128,13 @@ bool mayHit(const TerrainEvidence::DiscReturns& under, const RobotConfig& robot,
 
 EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
                                 const RobotConfig& robot, double clearance, double ground,
-                                double voxel, bool uneven, const SolidBetween& solid_between) {
+                                double voxel, bool uneven, const SolidBetween& solid_between,
+                                bool step_shadows) {
   EvidenceVerdict out;
   if (evidence.empty()) return out;
   const double footprint = robot.footprintRadius();
   if (dropNear(evidence, x, y, footprint, footprint + clearance, ground, voxel, robot.max_step,
-               solid_between)) {
+               solid_between, step_shadows)) {
     out.reason = StateReason::kDrop;
     return out;
   }

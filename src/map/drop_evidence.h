@@ -14,6 +14,29 @@ namespace gg::map::detail {
 /// range noise; this absorbs the float rounding of the rays.
 constexpr double kDropEvidenceDepth = 0.01;
 
+/// The shadow of a step down. A step's edge hides the floor just beyond it from a sensor on the
+/// upper side: the rays that graze the edge land farther on, so the cells between hold passes
+/// below the upper floor and no return of their own, which is what a drop's rim shows too. The
+/// floor beyond the shadow tells them apart: a step's lower side holds returns within a step
+/// below the floor and no higher than the passes; a pit's floor lies deeper. (A gap no wider than
+/// the reach below whose far side lies within a step below the floor reads as a step's shadow:
+/// the garage's 0.2 m slot between its top deck and the ramp beside it. A floor between a ramp's
+/// treads, the footprint's lower quartile on a riser's face, leaves no margin to tell it by how
+/// far the far side lies below.)
+///
+/// The tangent of the steepest descent of a ray: the LiDAR's lowest beam, 15 degrees down (the
+/// VLP-16's, LidarConfig's default). A ray that reaches the floor farther away descends less
+/// steeply and casts a longer shadow, so a step seen from anywhere keeps at least the shadow
+/// this ray casts.
+constexpr double kSteepestRayTan = 0.2679;
+/// The farthest (m) from a shadowed cell that the lower side's returns may lie: the shortest
+/// shadow a step of `max_step` casts, along the steepest ray (0.75 m for 0.2 m). The garage's ramps
+/// (0.1 m treads) seen from up the ramp made every tread's foot a drop; the robot, which saw the
+/// ramp from below on its way up, could not come back down once its rays from above had
+/// replaced that evidence (3 runs of 5), and from below a tread was a drop wherever the
+/// footprint's floor was the upper tread's.
+inline double stepShadowReach(double max_step) { return max_step / kSteepestRayTan; }
+
 /// Whether the robot's map holds an occupied voxel between the heights `z_lo` and `z_hi` (both
 /// excluded, with the voxels holding them) in its column at (x, y) (map frame): a deck's slab
 /// between a ray that passed over the floor below and the deck's floor.
@@ -30,22 +53,26 @@ struct EvidenceVerdict {
 ///
 /// - **Drop**: a cell whose centre lies within the footprint radius plus `clearance` was passed
 ///   over by a ray more than kDropEvidenceDepth below the footprint's floor and holds no return
-///   within a step below that floor. The floor is the lower quartile of the lowest returns of the
-///   cells within the footprint radius that lie within the voxel search's reach below `ground`
-///   (the exact heights the quantised ground stands for); with fewer than three there is no drop
-///   verdict. Not the highest, because the quantised ground is the highest voxel top under the
-///   footprint, which may be a platform's edge the footprint only touches, and the cells at an
-///   obstacle's foot hold returns on its side; not the lowest, because a rim's cells may hold
-///   returns on the pit's wall below it. The evidence keeps one lowest pass per cell, so on a deck
-///   above an observed floor every cell was passed over far below; a pass that `solid_between`
-///   (when set) says a solid voxel separates from the floor is the floor below's, not a drop.
+///   within a step below that floor, nor (with `step_shadows`, MapConfig::step_shadows) has a cell
+///   within stepShadowReach a return within a step below the floor and no higher than the pass
+///   (the shadow of a step down). The floor is the
+///   lower quartile of the lowest returns of the cells within the footprint radius that lie within
+///   the voxel search's reach below `ground` (the exact heights the quantised ground stands for);
+///   with fewer than three there is no drop verdict. Not the highest, because the quantised ground
+///   is the highest voxel top under the footprint, which may be a platform's edge the footprint
+///   only touches, and the cells at an obstacle's foot hold returns on its side; not the lowest,
+///   because a rim's cells may hold returns on the pit's wall below it. The evidence keeps one
+///   lowest pass per cell, so on a deck above an observed floor every cell was passed over far
+///   below; a pass that `solid_between` (when set) says a solid voxel separates from the floor is
+///   the floor below's, not a drop.
 /// - **Rough terrain** (only when `uneven`: the voxels show columns of different heights or a
 ///   step from the reference): the lowest returns of the cells within the footprint radius that
 ///   lie within the voxel search's reach below `ground` spread beyond the step or slope limit
 ///   (RobotConfig::terrainTooRough with kDropEvidenceDepth as the tolerance).
 EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
                                 const RobotConfig& robot, double clearance, double ground,
-                                double voxel, bool uneven, const SolidBetween& solid_between = {});
+                                double voxel, bool uneven, const SolidBetween& solid_between = {},
+                                bool step_shadows = false);
 
 /// The terrain evidence's body check of the robot standing at (x, y) (map frame) on the map's
 /// quantised ground `ground`: true when a cell whose square the footprint disc overlaps holds a

@@ -118,7 +118,7 @@ StateClassifier::Terrain StateClassifier::terrainAt(double x, double y, double r
   };
   const detail::EvidenceVerdict v =
       detail::evidenceVerdict(*evidence, x, y, robot_, map_.config().drop_clearance, t.ground_z,
-                              map_.resolution(), uneven, slab);
+                              map_.resolution(), uneven, slab, map_.config().step_shadows);
   if (v.reason != StateReason::kNone) {
     return {StateClass::kOccupied, t.ground_z, v.reason, v.spread};
   }

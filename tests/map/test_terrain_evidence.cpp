@@ -294,5 +294,46 @@ TEST(TerrainEvidenceTest, ATileStartsAfreshForASensorOnAnotherLevel) {
             static_cast<std::size_t>(TerrainEvidence::kTile * TerrainEvidence::kTile));
 }
 
+// Seen from the upper side 3 m away, a 0.1 m step down hides the lower floor just beyond its
+// edge (0.4 m of it): those cells hold passes below the upper floor and no return of their own.
+// The returns of the lower floor beyond the shadow show it a step, not a drop: the robot
+// may stand across the edge, as the ground truth says. The pit's rim seen from as far stays a
+// drop: its floor lies deeper than a step.
+TEST(DropEvidenceTest, TheShadowOfAStepDownIsNoDrop) {
+  const Approach step("step_down.yaml");
+  MapConfig config;
+  config.keep_occupied = true;
+  config.terrain_resolution = 0.1;
+  config.step_shadows = true;
+  const OccupancyMap map = step.driveWith(config, {Vec2(1.0, 0.3), Vec2(2.0, 0.3)});
+  const TerrainEvidence& e = *map.terrain();
+  int shadowed = 0;
+  for (std::int64_t ix = e.index(5.0); ix < e.index(5.4); ++ix) {
+    const TerrainEvidence::Cell c = e.at(ix, e.index(0.3));
+    if (c.pass_min < 0.16f && std::isinf(c.hit_min)) ++shadowed;
+  }
+  ASSERT_GE(shadowed, 1) << "no shadow beyond the edge: the test shows nothing";
+  const world::BodyCheck truth(step.truth.grid(), step.robot, step.truth.unknownCells());
+  const StateClassifier classify(map, step.robot);
+  const double ground = map.groundLevel(0.17);
+  config.step_shadows = false;
+  const OccupancyMap strict = step.driveWith(config, {Vec2(1.0, 0.3), Vec2(2.0, 0.3)});
+  const StateClassifier classify_strict(strict, step.robot);
+  for (const double x : {4.8, 4.9, 5.0}) {
+    ASSERT_FALSE(std::isnan(truth.groundAt(x, 0.3, 0.17))) << x;
+    const StateResult s = classify.classifyAt(x, 0.3, ground);
+    EXPECT_NE(s.reason, StateReason::kDrop) << x << ": " << describe(s, step.robot);
+    // Without the rule (MapConfig::step_shadows off) the shadow is a drop.
+    EXPECT_EQ(classify_strict.classifyAt(x, 0.3, ground).reason, StateReason::kDrop) << x;
+  }
+  config.step_shadows = true;
+  const Approach pit("odd_floor_pit.yaml");
+  const OccupancyMap pit_map = pit.driveWith(config, {Vec2(1.0, 0.3), Vec2(2.0, 0.3)});
+  const StateClassifier classify_pit(pit_map, pit.robot);
+  const StateResult rim =
+      classify_pit.classifyAt(5.0 - pit.robot.radius + 0.08, 0.3, pit_map.groundLevel(0.17));
+  EXPECT_EQ(rim.reason, StateReason::kDrop) << describe(rim, pit.robot);
+}
+
 }  // namespace
 }  // namespace gg::map
