@@ -59,9 +59,9 @@ std::optional<double> footprintFloor(const TerrainEvidence& e, double x, double 
 }
 
 // True when a cell within stepShadowReach(max_step) of cell (ix, iy) holds a return within a
-// step below the floor `floor_z` and no higher than `pass`, the
-// ray's height over (ix, iy): the lower side of a step down, which the rays reached beyond the
-// shadow its edge casts on (ix, iy).
+// step below the floor `floor_z` and no higher than `pass`, the ray's height over (ix, iy): the
+// lower side of a step down, which the rays reached beyond the shadow its edge casts on (ix, iy).
+// Runs only for a cell passed below the floor without a return of its own.
 bool lowerSideSeen(const TerrainEvidence& e, std::int64_t ix, std::int64_t iy, float pass,
                    double floor_z, double max_step) {
   const double reach_m = stepShadowReach(max_step);
