@@ -58,26 +58,20 @@ std::optional<double> footprintFloor(const TerrainEvidence& e, double x, double 
   return lowerQuartile(floor_hits);
 }
 
-// True when a cell within stepShadowReach(max_step) of cell (ix, iy) holds a return within a
-// step below the floor `floor_z` and no higher than `pass`, the ray's height over (ix, iy): the
-// lower side of a step down, which the rays reached beyond the shadow its edge casts on (ix, iy).
+// True when a cell whose centre lies within stepShadowReach(max_step) of the cell centred at
+// (cx, cy) holds a return within a step below the floor `floor_z` and no higher than `pass`, the
+// ray's height over that cell: the lower side of a step down, which the rays reached beyond the
+// shadow its edge casts on the cell.
 // Runs only for a cell passed below the floor without a return of its own.
-bool lowerSideSeen(const TerrainEvidence& e, std::int64_t ix, std::int64_t iy, float pass,
-                   double floor_z, double max_step) {
-  const double reach_m = stepShadowReach(max_step);
-  const auto reach = static_cast<std::int64_t>(std::ceil(reach_m / e.resolution()));
-  const double r2 = (reach_m + 1e-9) * (reach_m + 1e-9) / (e.resolution() * e.resolution());
-  const double lo = floor_z - max_step - kDropEvidenceDepth;
-  const double hi = pass + kDropEvidenceDepth;
-  for (std::int64_t jx = ix - reach; jx <= ix + reach; ++jx) {
-    for (std::int64_t jy = iy - reach; jy <= iy + reach; ++jy) {
-      const double dx = static_cast<double>(jx - ix), dy = static_cast<double>(jy - iy);
-      if (dx * dx + dy * dy > r2) continue;
-      const float h = e.at(jx, jy).hit_min;
-      if (h >= lo && h <= hi) return true;
-    }
-  }
-  return false;
+bool lowerSideSeen(const TerrainEvidence& e, double cx, double cy, float pass, double floor_z,
+                   double max_step) {
+  const double lo = floor_z - max_step - kDropEvidenceDepth, hi = pass + kDropEvidenceDepth;
+  bool seen = false;
+  forEachCellWithin(e, cx, cy, stepShadowReach(max_step),
+                    [&](const TerrainEvidence::Cell& c, double, double) {
+                      seen = seen || (c.hit_min >= lo && c.hit_min <= hi);
+                    });
+  return seen;
 }
 
 bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, double radius,
@@ -101,8 +95,7 @@ bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, do
     // A pass under a slab is the storey below's (the garage's middle deck beside the ramp's top
     // read as a drop from the ground floor's passes).
     if (solid_between && solid_between(cx, cy, c.pass_min, floor_z)) return;
-    drop = !(step_shadows &&
-             lowerSideSeen(e, e.index(cx), e.index(cy), c.pass_min, floor_z, max_step));
+    drop = !(step_shadows && lowerSideSeen(e, cx, cy, c.pass_min, floor_z, max_step));
   });
   return drop;
 }

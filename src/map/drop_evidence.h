@@ -30,9 +30,9 @@ constexpr double kDropEvidenceDepth = 0.01;
 /// this ray casts.
 constexpr double kSteepestRayTan = 0.2679;
 /// The farthest (m) from a shadowed cell that the lower side's returns may lie: the shortest
-/// shadow a step of `max_step` casts, along the steepest ray (0.75 m for 0.2 m). The garage's ramps
-/// (0.1 m treads) seen from up the ramp made every tread's foot a drop; the robot, which saw the
-/// ramp from below on its way up, could not come back down once its rays from above had
+/// shadow a step of `max_step` casts, along the steepest ray (0.75 m for 0.2 m). The garage's
+/// ramps (0.1 m treads) seen from up the ramp made every tread's foot a drop; the robot, which saw
+/// the ramp from below on its way up, could not come back down once its rays from above had
 /// replaced that evidence (3 runs of 5), and from below a tread was a drop wherever the
 /// footprint's floor was the upper tread's.
 inline double stepShadowReach(double max_step) { return max_step / kSteepestRayTan; }
@@ -55,16 +55,15 @@ struct EvidenceVerdict {
 ///   over by a ray more than kDropEvidenceDepth below the footprint's floor and holds no return
 ///   within a step below that floor, nor (with `step_shadows`, MapConfig::step_shadows) has a cell
 ///   within stepShadowReach a return within a step below the floor and no higher than the pass
-///   (the shadow of a step down). The floor is the
-///   lower quartile of the lowest returns of the cells within the footprint radius that lie within
-///   the voxel search's reach below `ground` (the exact heights the quantised ground stands for);
-///   with fewer than three there is no drop verdict. Not the highest, because the quantised ground
-///   is the highest voxel top under the footprint, which may be a platform's edge the footprint
-///   only touches, and the cells at an obstacle's foot hold returns on its side; not the lowest,
-///   because a rim's cells may hold returns on the pit's wall below it. The evidence keeps one
-///   lowest pass per cell, so on a deck above an observed floor every cell was passed over far
-///   below; a pass that `solid_between` (when set) says a solid voxel separates from the floor is
-///   the floor below's, not a drop.
+///   (the shadow of a step down). The floor is the lower quartile of the lowest returns of the
+///   cells within the footprint radius that lie within the voxel search's reach below `ground`
+///   (the exact heights the quantised ground stands for); with fewer than three there is no drop
+///   verdict. Not the highest, because the quantised ground is the highest voxel top under the
+///   footprint, which may be a platform's edge the footprint only touches, and the cells at an
+///   obstacle's foot hold returns on its side; not the lowest, because a rim's cells may hold
+///   returns on the pit's wall below it. The evidence keeps one lowest pass per cell, so on a deck
+///   above an observed floor every cell was passed over far below; a pass that `solid_between`
+///   (when set) says a solid voxel separates from the floor is the floor below's, not a drop.
 /// - **Rough terrain** (only when `uneven`: the voxels show columns of different heights or a
 ///   step from the reference): the lowest returns of the cells within the footprint radius that
 ///   lie within the voxel search's reach below `ground` spread beyond the step or slope limit
