@@ -15,8 +15,21 @@ ClassifyingMotionValidator::ClassifyingMotionValidator(
 
 map::MotionResult ClassifyingMotionValidator::classifyMotion(const ob::State* s1,
                                                              const ob::State* s2) const {
-  const map::MotionResult r = checker_->classifier().classifyMotion(
-      checker_->sensorPosition(s1), checker_->sensorPosition(s2), checker_->adapter().yaw(s2));
+  return counted(checker_->classifier().classifyMotion(
+      checker_->sensorPosition(s1), checker_->sensorPosition(s2), checker_->adapter().yaw(s2)));
+}
+
+map::MotionResult ClassifyingMotionValidator::classifyEdge(const ob::State* s1,
+                                                           const ob::State* s2) const {
+  // A planar state's height is the problem's ground, not its own: only R^3 states say where
+  // the robot stands.
+  if (checker_->adapter().kind() != StateAdapter::Kind::kR3) return classifyMotion(s1, s2);
+  return counted(checker_->classifier().classifyEdge(
+      checker_->sensorPosition(s1), checker_->sensorPosition(s2), checker_->adapter().yaw(s2)));
+}
+
+map::MotionResult ClassifyingMotionValidator::counted(const map::MotionResult& r) const {
+  // OMPL's own tallies of valid and invalid motions, which its benchmark reports.
   if (r.state == map::StateClass::kFree) {
     ++valid_;
   } else {

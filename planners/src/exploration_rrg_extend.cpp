@@ -255,10 +255,14 @@ void ExplorationRRG::connectNeighbours(int idx) {
       m->candidates.push_back(idx);
       continue;
     }
-    const bool ok =
-        classifier_ != nullptr
-            ? classifier_->classifyMotion(m->state, n->state).state == map::StateClass::kFree
-            : si_->checkMotion(m->state, n->state);
+    // Both ends are nodes, each on its own ground: the graph is planar, and a node on a deck
+    // and one on the floor below it are x/y neighbours that no motion joins.
+    bool ok = false;
+    if (classifier_ != nullptr) {
+      ok = classifier_->classifyEdge(m->state, n->state).state == map::StateClass::kFree;
+    } else {
+      ok = si_->checkMotion(m->state, n->state);
+    }
     if (!ok) continue;
     n->neighbours.push_back(m->index);
     m->neighbours.push_back(idx);

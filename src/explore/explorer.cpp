@@ -188,11 +188,11 @@ bool Explorer::Impl::obstacleAhead() {
     }
   }
   for (const Vec3& to : ahead) {
-    map::MotionResult m = classifier->classifyMotion(from, to, pose.yaw);
+    map::MotionResult m = classifier->classifyEdge(from, to, pose.yaw);
     if (m.state == map::StateClass::kOccupied && m.fraction <= behind) {
       // Blocked only behind the robot (the map changed there): what lies ahead is checked from
       // the robot itself.
-      m = classifier->classifyMotion(sensor, to, pose.yaw);
+      m = classifier->classifyEdge(sensor, to, pose.yaw);
       behind = 0.0;
     }
     // The robot's own pose is not judged: only what lies ahead of it can be avoided.

@@ -84,7 +84,7 @@ bool Explorer::Impl::reachFrontier(const Vec3& f, IterationRecord* rec) {
         plan.path.front(), config.loop.link_radius_m,
         config.robot.max_step + 0.5 * map->resolution(), [&](int i) {
           return std::find(ids.begin(), ids.end(), i) == ids.end() &&
-                 classifier->classifyMotion(graph.nodes()[i], plan.path.front(), pose.yaw).state ==
+                 classifier->classifyEdge(graph.nodes()[i], plan.path.front(), pose.yaw).state ==
                      map::StateClass::kFree;
         });
     if (near >= 0) graph.link(near, ids.front());

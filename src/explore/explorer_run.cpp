@@ -146,7 +146,7 @@ void Explorer::Impl::linkRoot(const std::vector<int>& ids) {
   graph.nearestWithin(
       root, config.loop.link_radius_m, config.robot.max_step + 0.5 * map->resolution(), [&](int i) {
         if (in_local_graph[i]) return false;
-        const map::MotionResult m = classifier->classifyMotion(root, graph.nodes()[i], pose.yaw);
+        const map::MotionResult m = classifier->classifyEdge(root, graph.nodes()[i], pose.yaw);
         if (m.state != map::StateClass::kFree) return false;
         graph.link(root_node, i);
         return ++linked == 3;
@@ -287,7 +287,7 @@ void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {
   for (std::size_t i = std::max<std::size_t>(driver->nextIndex(), 1); i < path.size(); ++i) {
     const Vec3& a = graph.nodes()[path[i - 1]];
     const Vec3& b = graph.nodes()[path[i]];
-    if (classifier->classifyMotion(a, b).state == map::StateClass::kOccupied) {
+    if (classifier->classifyEdge(a, b).state == map::StateClass::kOccupied) {
       graph.removeEdge(path[i - 1], path[i]);
     }
   }

@@ -352,6 +352,18 @@ MotionResult StateClassifier::classifyMotion(const Vec3& from, const Vec3& to, d
   return out;
 }
 
+MotionResult StateClassifier::classifyEdge(const Vec3& from, const Vec3& to, double yaw) const {
+  MotionResult out = classifyMotion(from, to, yaw);
+  if (out.state != StateClass::kFree || !std::isfinite(to.z()) ||
+      std::abs(out.last_valid.z() - to.z()) <= edgeTolerance()) {
+    return out;
+  }
+  out.state = StateClass::kOccupied;
+  out.fraction = 1.0;
+  out.failure_point = out.last_valid;
+  return out;
+}
+
 MotionResult StateClassifier::sampleMotion(const Vec3& from, const Vec3& to, double yaw) const {
   // The map does not change during the call (see the class comment), so the samples share one
   // memo of voxel states; it lives on this thread and is reset for every motion.

@@ -149,6 +149,18 @@ class StateClassifier {
   /// re-checks its previous graph's edges at every solve, and most lie where the map did not
   /// change; the result is the one a fresh check gives (tested).
   MotionResult classifyMotion(const Vec3& from, const Vec3& to, double yaw = 0.0) const;
+  /// Classifies the motion between two states whose heights are their own (graph nodes, path
+  /// waypoints) as classifyMotion does, and then asks that the robot arrive on `to`'s ground:
+  /// following the terrain from `from`, it ends at `to`'s x/y on ground within edgeTolerance()
+  /// of `to`'s (ground = z - sensor_height). A motion that arrives on another surface there (the
+  /// deck above or below a node, issue 23) is kOccupied at fraction 1, its failure point the
+  /// surface it arrived on. classifyMotion alone suits a target whose height the terrain
+  /// decides (an extension towards a sampled point).
+  MotionResult classifyEdge(const Vec3& from, const Vec3& to, double yaw = 0.0) const;
+  /// How far (m) the ground a motion arrives on may lie from its end state's in classifyEdge:
+  /// a step plus half a voxel, the classifier's own search band around a reference ground, so
+  /// that a ground quantised to another voxel of one surface still counts as that surface.
+  double edgeTolerance() const { return robot_.max_step + tolerance_; }
 
  private:
   struct Terrain {

@@ -28,10 +28,15 @@ class ClassifyingMotionValidator : public ompl::base::MotionValidator {
 
   /// Classifies the motion s1 -> s2: the first failing sample, its class and fraction.
   map::MotionResult classifyMotion(const ompl::base::State* s1, const ompl::base::State* s2) const;
+  /// Classifies the motion between two graph nodes: as classifyMotion, and, where the states
+  /// hold their own height (an R^3 space), the robot must arrive on s2's ground
+  /// (map::StateClassifier::classifyEdge), not on a deck above or below it.
+  map::MotionResult classifyEdge(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
   const MapValidityChecker& checker() const { return *checker_; }
 
  private:
+  map::MotionResult counted(const map::MotionResult& r) const;
   std::shared_ptr<const MapValidityChecker> checker_;
 };
 
