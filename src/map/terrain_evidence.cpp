@@ -55,34 +55,10 @@ TerrainEvidence::Tile& TerrainEvidence::tile(std::int64_t tx, std::int64_t ty, d
                                              std::vector<Index>& changed) {
   const auto rebase = [&](Tile& t) -> Tile& {
     if (std::abs(sensor_z - t.base_z) <= kRebase) return t;
-    // The level it held goes onto the shelf; the shelved level nearest this sensor, if one lies
-    // within kRebase, comes back, else the tile starts afresh.
-    auto current = std::make_unique<Tile>();
-    current->cells = t.cells;
-    current->pass_min = t.pass_min;
-    current->bin0 = t.bin0;
-    current->base_z = t.base_z;
-    auto back = t.shelf.end();
-    for (auto it = t.shelf.begin(); it != t.shelf.end(); ++it) {
-      const double d = std::abs(sensor_z - (*it)->base_z);
-      if (d <= kRebase && (back == t.shelf.end() || d < std::abs(sensor_z - (*back)->base_z))) {
-        back = it;
-      }
-    }
-    if (back != t.shelf.end()) {
-      t.cells = (*back)->cells;
-      t.pass_min = (*back)->pass_min;
-      t.bin0 = (*back)->bin0;
-      t.base_z = (*back)->base_z;
-      t.shelf.erase(back);
-    } else {
-      t.cells.fill(Cell{});
-      t.pass_min = std::numeric_limits<float>::infinity();
-      t.bin0 = static_cast<std::int64_t>(std::floor(sensor_z / kBin)) - kBinsBelowSensor;
-      t.base_z = sensor_z;
-    }
-    t.shelf.insert(t.shelf.begin(), std::move(current));
-    if (t.shelf.size() > kShelvedLevels) t.shelf.pop_back();
+    t.cells.fill(Cell{});
+    t.pass_min = std::numeric_limits<float>::infinity();
+    t.bin0 = static_cast<std::int64_t>(std::floor(sensor_z / kBin)) - kBinsBelowSensor;
+    t.base_z = sensor_z;
     for (std::int64_t a = 0; a < kTile; ++a) {
       for (std::int64_t b = 0; b < kTile; ++b) changed.push_back({tx * kTile + a, ty * kTile + b});
     }

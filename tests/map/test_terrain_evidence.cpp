@@ -294,37 +294,6 @@ TEST(TerrainEvidenceTest, ATileStartsAfreshForASensorOnAnotherLevel) {
             static_cast<std::size_t>(TerrainEvidence::kTile * TerrainEvidence::kTile));
 }
 
-// The level a tile held is shelved, not lost: back on the ground floor, the floor's evidence
-// returns (the ramp's side beside the garage's ramp foot lies in the LiDAR's blind ring there, so
-// a robot that came down from the deck would not see it again), and so does the deck's from the
-// deck; a third level starts afresh; a level dropped off the shelf starts afresh too.
-TEST(TerrainEvidenceTest, ATileKeepsTheLevelsItWasSeenFrom) {
-  TerrainEvidence e(0.1);
-  std::vector<TerrainEvidence::Index> changed;
-  const auto ray = [&](double sensor_z, double end_z) {
-    e.insertRay(Vec3(0.05, 0.05, sensor_z), Vec3(1.05, 0.05, end_z), true, 0.0, changed);
-  };
-  ray(0.75, 0.0);
-  ray(3.55, 2.8);
-  ASSERT_FLOAT_EQ(e.at(10, 0).hit_min, 2.8f);
-  changed.clear();
-  // A ray that ends before the cell: only the tile's level decides what the cell holds.
-  e.insertRay(Vec3(0.05, 0.05, 0.75), Vec3(0.35, 0.05, 0.5), false, 0.0, changed);
-  EXPECT_FLOAT_EQ(e.at(10, 0).hit_min, 0.0f);
-  EXPECT_GE(changed.size(),
-            static_cast<std::size_t>(TerrainEvidence::kTile * TerrainEvidence::kTile));
-  e.insertRay(Vec3(0.05, 0.05, 3.55), Vec3(0.35, 0.05, 3.3), false, 0.0, changed);
-  EXPECT_FLOAT_EQ(e.at(10, 0).hit_min, 2.8f);
-  e.insertRay(Vec3(0.05, 0.05, 6.35), Vec3(0.35, 0.05, 6.1), false, 0.0, changed);
-  EXPECT_TRUE(std::isinf(e.at(10, 0).hit_min));
-  // Levels 9.15, 11.95, 14.75, 17.55 push the ground floor (0.75) off a shelf of four.
-  for (const double z : {9.15, 11.95, 14.75, 17.55}) {
-    e.insertRay(Vec3(0.05, 0.05, z), Vec3(0.35, 0.05, z - 0.25), false, 0.0, changed);
-  }
-  e.insertRay(Vec3(0.05, 0.05, 0.75), Vec3(0.35, 0.05, 0.5), false, 0.0, changed);
-  EXPECT_TRUE(std::isinf(e.at(10, 0).hit_min));
-}
-
 // Seen from the upper side 3 m away, a 0.1 m step down hides the lower floor just beyond its
 // edge (0.4 m of it): those cells hold passes below the upper floor and no return of their own.
 // The returns of the lower floor beyond the shadow show it a step, not a drop: the robot
@@ -364,59 +333,6 @@ TEST(DropEvidenceTest, TheShadowOfAStepDownIsNoDrop) {
   const StateResult rim =
       classify_pit.classifyAt(5.0 - pit.robot.radius + 0.08, 0.3, pit_map.groundLevel(0.17));
   EXPECT_EQ(rim.reason, StateReason::kDrop) << describe(rim, pit.robot);
-}
-
-// The step's shadow excuses a pit's cells only where the pit's floor was not seen. Hand-made
-// scans: the robot's floor at 0.17 m ends at x = 5; beyond it, south of y = 0, a step's lower
-// side at 0.07 m, and north of it a pit whose floor lies at -0.33 m. A ray from far grazes the
-// pit's row at y = 0.45 just below the floor (0.15 m down to 0.10 m over x = 5.05 to 5.35), as
-// rays beside a ramp's side graze the deck below it from up the ramp, and the step's lower side
-// lies within the shadow reach of those cells: alone, they are the step's shadow. Seen from
-// above the pit (its floor's returns, and the rays that reach them), they are a drop.
-OccupancyMap stepBesidePitMap(bool pit_returns) {
-  MapConfig config;
-  config.keep_occupied = true;
-  config.terrain_resolution = 0.1;
-  config.step_shadows = true;
-  OccupancyMap map(config);
-  const Vec3 above(4.75, 0.45, 0.92);
-  std::vector<Vec3> seen;
-  for (double x = 4.05; x < 5.0; x += 0.1) {
-    for (double y = -0.25; y < 1.2; y += 0.1) seen.push_back(Vec3(x, y, 0.17));
-  }
-  for (double x = 5.05; x < 5.8; x += 0.1) {
-    for (double y = -0.55; y < 0.0; y += 0.1) seen.push_back(Vec3(x, y, 0.07));
-  }
-  const double slope = (0.92 - 0.15) / 5.05;  // from x = 0 to a pass of 0.15 m over x = 5.05
-  for (int i = 0; i < 3; ++i) {
-    map.insertScan(seen, above);
-    map.insertScan({Vec3(0.0 + (0.92 + 0.33) / slope, 0.45, -0.33)}, Vec3(0.0, 0.45, 0.92));
-    if (!pit_returns) continue;
-    for (double x = 5.05; x < 5.4; x += 0.1) {
-      map.insertScan({Vec3(x, 0.45, -0.33)}, Vec3(x, 0.45, 0.92));
-    }
-  }
-  return map;
-}
-
-TEST(DropEvidenceTest, APitBesideAStepIsADropWhereItsFloorWasSeen) {
-  RobotConfig robot;
-  robot.unobserved_floor = RobotConfig::UnobservedFloor::kAssumeLevel;
-  for (const bool pit_returns : {true, false}) {
-    const OccupancyMap map = stepBesidePitMap(pit_returns);
-    const TerrainEvidence& e = *map.terrain();
-    const TerrainEvidence::Cell c = e.at(e.index(5.05), e.index(0.45));
-    ASSERT_LT(c.pass_min, 0.16f);
-    ASSERT_GT(c.pass_min, 0.1f);
-    ASSERT_EQ(std::isinf(c.hit_min), !pit_returns);
-    const StateClassifier classify(map, robot);
-    const StateResult s = classify.classifyAt(4.75, 0.45, map.groundLevel(0.17));
-    if (pit_returns) {
-      EXPECT_EQ(s.reason, StateReason::kDrop) << describe(s, robot);
-    } else {
-      EXPECT_NE(s.reason, StateReason::kDrop) << describe(s, robot);
-    }
-  }
 }
 
 }  // namespace

@@ -58,13 +58,6 @@ class TerrainEvidence {
   /// Half a storey: more than a floor's relief within the sensor's range in the single-storey
   /// worlds measured (railing room, office, outdoor, default world: trajectories unchanged).
   static constexpr double kRebase = 1.5;
-  /// The evidence a tile held for the levels it was seen from before is shelved, not lost: a
-  /// ray from a sensor within kRebase of a shelved level's puts that level's evidence back (the
-  /// garage's ground floor beside its ramp, seen again from the floor after the robot came down
-  /// from the deck, had no return within the LiDAR's 2.8 m blind ring: the ramp's 0.3 m side read
-  /// as a voxel-quantised step the robot may cross). Up to this many levels per tile, the most
-  /// recent kept.
-  static constexpr std::size_t kShelvedLevels = 4;
   /// Evidence of one cell; +infinity (or no bit) where there is none.
   struct Cell {
     float pass_min = std::numeric_limits<float>::infinity();  ///< Lowest ray pass (m).
@@ -157,8 +150,6 @@ class TerrainEvidence {
     float pass_min = std::numeric_limits<float>::infinity();
     std::int64_t bin0 = 0;  // global index of the bin of bit 0 (bin i: [i, i + 1) kBin)
     double base_z = 0.0;    // the sensor height its evidence is of (see kRebase)
-    // The evidence of the other levels it was seen from, most recent first (kShelvedLevels).
-    std::vector<std::unique_ptr<Tile>> shelf;
   };
   static std::int64_t tileOf(std::int64_t i);
   // Runs visit(ix, iy, cell, bins) for every existing cell of the box [ix0, ix1] x [iy0, iy1],
@@ -169,9 +160,8 @@ class TerrainEvidence {
   // The tile (tx, ty), or null where none is allocated.
   const Tile* findTile(std::int64_t tx, std::int64_t ty) const;
   // The tile (tx, ty), allocated (and the table grown) when missing; a new tile's bins start
-  // kBinsBelowSensor below `sensor_z`. A tile of a sensor more than kRebase away is shelved and
-  // replaced by the shelved level nearest `sensor_z` within kRebase, or else set up afresh for
-  // it; its cells are appended to `changed`.
+  // kBinsBelowSensor below `sensor_z`. A tile of a sensor more than kRebase away is cleared and
+  // set up for this one, its cells appended to `changed`.
   Tile& tile(std::int64_t tx, std::int64_t ty, double sensor_z, std::vector<Index>& changed);
 
   double resolution_;
