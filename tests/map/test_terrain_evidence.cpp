@@ -335,5 +335,58 @@ TEST(DropEvidenceTest, TheShadowOfAStepDownIsNoDrop) {
   EXPECT_EQ(rim.reason, StateReason::kDrop) << describe(rim, pit.robot);
 }
 
+// The step's shadow excuses a pit's cells only where the pit's floor was not seen. Hand-made
+// scans: the robot's floor at 0.17 m ends at x = 5; beyond it, south of y = 0, a step's lower
+// side at 0.07 m, and north of it a pit whose floor lies at -0.33 m. A ray from far grazes the
+// pit's row at y = 0.45 just below the floor (0.15 m down to 0.10 m over x = 5.05 to 5.35), as
+// rays beside a ramp's side graze the deck below it from up the ramp, and the step's lower side
+// lies within the shadow reach of those cells: alone, they are the step's shadow. Seen from
+// above the pit (its floor's returns, and the rays that reach them), they are a drop.
+OccupancyMap stepBesidePitMap(bool pit_returns) {
+  MapConfig config;
+  config.keep_occupied = true;
+  config.terrain_resolution = 0.1;
+  config.step_shadows = true;
+  OccupancyMap map(config);
+  const Vec3 above(4.75, 0.45, 0.92);
+  std::vector<Vec3> seen;
+  for (double x = 4.05; x < 5.0; x += 0.1) {
+    for (double y = -0.25; y < 1.2; y += 0.1) seen.push_back(Vec3(x, y, 0.17));
+  }
+  for (double x = 5.05; x < 5.8; x += 0.1) {
+    for (double y = -0.55; y < 0.0; y += 0.1) seen.push_back(Vec3(x, y, 0.07));
+  }
+  const double slope = (0.92 - 0.15) / 5.05;  // from x = 0 to a pass of 0.15 m over x = 5.05
+  for (int i = 0; i < 3; ++i) {
+    map.insertScan(seen, above);
+    map.insertScan({Vec3(0.0 + (0.92 + 0.33) / slope, 0.45, -0.33)}, Vec3(0.0, 0.45, 0.92));
+    if (!pit_returns) continue;
+    for (double x = 5.05; x < 5.4; x += 0.1) {
+      map.insertScan({Vec3(x, 0.45, -0.33)}, Vec3(x, 0.45, 0.92));
+    }
+  }
+  return map;
+}
+
+TEST(DropEvidenceTest, APitBesideAStepIsADropWhereItsFloorWasSeen) {
+  RobotConfig robot;
+  robot.unobserved_floor = RobotConfig::UnobservedFloor::kAssumeLevel;
+  for (const bool pit_returns : {true, false}) {
+    const OccupancyMap map = stepBesidePitMap(pit_returns);
+    const TerrainEvidence& e = *map.terrain();
+    const TerrainEvidence::Cell c = e.at(e.index(5.05), e.index(0.45));
+    ASSERT_LT(c.pass_min, 0.16f);
+    ASSERT_GT(c.pass_min, 0.1f);
+    ASSERT_EQ(std::isinf(c.hit_min), !pit_returns);
+    const StateClassifier classify(map, robot);
+    const StateResult s = classify.classifyAt(4.75, 0.45, map.groundLevel(0.17));
+    if (pit_returns) {
+      EXPECT_EQ(s.reason, StateReason::kDrop) << describe(s, robot);
+    } else {
+      EXPECT_NE(s.reason, StateReason::kDrop) << describe(s, robot);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gg::map
