@@ -74,6 +74,30 @@ bool lowerSideSeen(const TerrainEvidence& e, double cx, double cy, float pass, d
   return seen;
 }
 
+// The ground the ground truth reads in a cell holding a riser: a run of return bins that rises
+// from the cell's lowest return to just under its lowest pass (a ray grazed the riser's top) is
+// a surface's rise that ends there, and the bottom of the run's last bin lies within a bin of
+// its top (a lower bound, so a step the robot may climb never reads higher than it is). A cell
+// passed over no lower than well above its returns, or whose run rises higher than a step and
+// two bins (a wall's foot, an obstacle's side, a platform's edge, which the other rules judge),
+// keeps its lowest return, as does a cell without such a run.
+double riserTop(const TerrainEvidence& e, const TerrainEvidence::Cell& c, double cx, double cy,
+                double max_step) {
+  const std::int64_t ix = e.index(cx), iy = e.index(cy);
+  const double bin0 = e.binBottom(ix, iy, 0);
+  if (std::isnan(bin0) || !(c.pass_min < c.hit_min + 1.0)) return c.hit_min;
+  const int first = static_cast<int>(std::floor((c.hit_min - bin0) / TerrainEvidence::kBin));
+  if (first < 0 || first >= TerrainEvidence::kBins) return c.hit_min;
+  int last = first;
+  while (last + 1 < TerrainEvidence::kBins && ((c.hit_bins >> (last + 1)) & 1U) != 0) ++last;
+  const double top = bin0 + last * TerrainEvidence::kBin;
+  if (last == first || c.pass_min > top + 2.0 * TerrainEvidence::kBin ||
+      top > c.hit_min + max_step + 2.0 * TerrainEvidence::kBin) {
+    return c.hit_min;
+  }
+  return top;
+}
+
 bool dropNear(const TerrainEvidence& e, double x, double y, double footprint, double radius,
               double ground, double voxel, double max_step, const SolidBetween& solid_between,
               bool step_shadows) {
@@ -133,12 +157,13 @@ EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, doubl
   }
   if (!uneven) return out;
   const double bottom = bandBottom(ground, voxel, robot.max_step);
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  forEachCellWithin(evidence, x, y, footprint, [&](const TerrainEvidence::Cell& c, double, double) {
-    if (c.hit_min < bottom || c.hit_min > ground + kFace) return;
-    lo = std::min(lo, c.hit_min);
-    hi = std::max(hi, c.hit_min);
-  });
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  forEachCellWithin(
+      evidence, x, y, footprint, [&](const TerrainEvidence::Cell& c, double cx, double cy) {
+        if (c.hit_min < bottom || c.hit_min > ground + kFace) return;
+        lo = std::min<double>(lo, c.hit_min);
+        hi = std::max(hi, std::min(riserTop(evidence, c, cx, cy, robot.max_step), ground + kFace));
+      });
   if (hi > lo && robot.terrainTooRough(hi - lo, kDropEvidenceDepth)) {
     out.reason = StateReason::kRoughTerrain;
     out.spread = hi - lo;

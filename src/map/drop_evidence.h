@@ -65,9 +65,10 @@ struct EvidenceVerdict {
 ///   above an observed floor every cell was passed over far below; a pass that `solid_between`
 ///   (when set) says a solid voxel separates from the floor is the floor below's, not a drop.
 /// - **Rough terrain** (only when `uneven`: the voxels show columns of different heights or a
-///   step from the reference): the lowest returns of the cells within the footprint radius that
-///   lie within the voxel search's reach below `ground` spread beyond the step or slope limit
-///   (RobotConfig::terrainTooRough with kDropEvidenceDepth as the tolerance).
+///   step from the reference): the grounds of the cells within the footprint radius whose lowest
+///   returns lie within the voxel search's reach below `ground` spread beyond the step or slope
+///   limit (RobotConfig::terrainTooRough with kDropEvidenceDepth as the tolerance). A cell's
+///   ground is its lowest return, or the top of a riser it holds (riserTop in the .cpp).
 EvidenceVerdict evidenceVerdict(const TerrainEvidence& evidence, double x, double y,
                                 const RobotConfig& robot, double clearance, double ground,
                                 double voxel, bool uneven, const SolidBetween& solid_between = {},

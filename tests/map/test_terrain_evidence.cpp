@@ -388,5 +388,34 @@ TEST(DropEvidenceTest, APitBesideAStepIsADropWhereItsFloorWasSeen) {
   }
 }
 
+// A cell holding a riser reads as the riser's top, as the ground truth's cell does: beside the
+// 0.28 m ledge, a footprint that covers the ledge face's cells and none beyond them spans a
+// step the ground truth refuses, while the lowest returns (the face's foot, on the floor) show
+// none. Short of the face, the floor stays free.
+TEST(DropEvidenceTest, ACellHoldingARiserReadsAsItsTop) {
+  const Approach world("low_ledge.yaml");
+  const OccupancyMap map = world.drive(0.1);
+  const TerrainEvidence& e = *map.terrain();
+  const TerrainEvidence::Cell face = e.at(e.index(5.05), e.index(0.3));
+  ASSERT_LT(face.hit_min, 0.25f) << "the face's foot holds no return: the test shows nothing";
+  ASSERT_LT(face.pass_min, 0.55f) << "no ray grazed the ledge's top";
+  const world::BodyCheck truth(world.truth.grid(), world.robot, world.truth.unknownCells());
+  const StateClassifier classify(map, world.robot);
+  const double ground = map.groundLevel(0.17);
+  for (const double x : {4.76, 4.8, 4.83}) {
+    ASSERT_TRUE(std::isnan(truth.groundAt(x, 0.3, 0.17))) << x << ": the ground truth allows it";
+    // The ground truth's reason: the footprint spans a step (without the riser's top, the
+    // voxels' ground rose to the voxel holding the face and the body met the ledge from there).
+    const StateResult s = classify.classifyAt(x, 0.3, ground);
+    EXPECT_EQ(s.reason, StateReason::kRoughTerrain) << x << ": " << describe(s, world.robot);
+    EXPECT_GT(s.step_m, 0.2) << x;
+  }
+  for (const double x : {4.2, 4.4, 4.6}) {
+    ASSERT_FALSE(std::isnan(truth.groundAt(x, 0.3, 0.17))) << x;
+    const StateResult s = classify.classifyAt(x, 0.3, ground);
+    EXPECT_EQ(s.state, StateClass::kFree) << x << ": " << describe(s, world.robot);
+  }
+}
+
 }  // namespace
 }  // namespace gg::map
