@@ -20,6 +20,7 @@ endfunction()
 gg_add_test(test_gg_map SOURCES map/test_occupancy_map.cpp map/test_state_classifier.cpp
             map/test_terrain_evidence.cpp map/test_exact_footprint.cpp map/test_ray_keys.cpp
             map/test_deck_evidence.cpp map/test_edge_arrival.cpp
+            map/test_step_evidence.cpp
             DEPS gg::map gg::config gg::sensor)
 gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer.cpp
                                  world/test_railing_alcove.cpp world/test_scan_floor.cpp
