@@ -62,7 +62,9 @@ std::optional<double> footprintFloor(const TerrainEvidence& e, double x, double 
 // (cx, cy) holds a return within a step below the floor `floor_z` and no higher than `pass`, the
 // ray's height over that cell: the lower side of a step down, which the rays reached beyond the
 // shadow its edge casts on the cell.
-// Runs only for a cell passed below the floor without a return of its own.
+// Runs only for a cell passed below the floor that holds no return within a step below it (it
+// may hold a deeper one: a cell whose own return shows a drop is excused too when the lower
+// side lies within reach, which the rule's tests do not separate).
 bool lowerSideSeen(const TerrainEvidence& e, double cx, double cy, float pass, double floor_z,
                    double max_step) {
   const double lo = floor_z - max_step - kDropEvidenceDepth, hi = pass + kDropEvidenceDepth;

@@ -36,11 +36,12 @@ struct MapConfig {
   /// leave it 0.7 m or more. DSVP checks its robot against points for the same reason. Needs
   /// terrain_resolution > 0; false (the default) checks the whole footprint against the voxels.
   bool exact_footprint = false;
-  /// With terrain evidence: a cell passed over below the floor without a return of its own is
-  /// the shadow of a step down, not a drop, where a cell within max_step / tan 15 degrees holds a
-  /// return within a step below the floor and no higher than the pass (the step's lower side;
-  /// docs/map-and-terrain.md). Needed on ramps of a voxelised world, whose treads' feet lie in
-  /// their edges' shadows. false (the default) keeps every such cell a drop.
+  /// With terrain evidence: a cell passed over below the floor that holds no return within a
+  /// step below it is the shadow of a step down, not a drop, where a cell within max_step /
+  /// tan 15 degrees holds a return within a step below the floor and no higher than the pass
+  /// (the step's lower side; docs/map-and-terrain.md). Needed on ramps of a voxelised world,
+  /// whose treads' feet lie in their edges' shadows. false (the default) keeps every such cell a
+  /// drop.
   bool step_shadows = false;
 
   /// Throws gg::ConfigError naming every invalid field.
