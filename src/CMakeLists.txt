@@ -12,7 +12,8 @@ install(TARGETS gg_common EXPORT graphgainTargets)
 
 gg_add_library(map
   SOURCES map/configs.cpp map/occupancy_map.cpp map/robot_collision.cpp map/state_classifier.cpp
-          map/robot_footprint.cpp map/scan_integrator.cpp map/inner_updater.cpp
+          map/state_classifier_motion.cpp map/robot_footprint.cpp map/scan_integrator.cpp
+          map/inner_updater.cpp
           map/terrain_evidence.cpp map/drop_evidence.cpp map/state_description.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::common gg_octomap
