@@ -81,6 +81,7 @@ void readLoop(YamlMap& m, explore::LoopConfig& l) {
   l.frontier_approach = m.boolean("frontier_approach", l.frontier_approach);
   l.reach_plan = m.boolean("reach_plan", l.reach_plan);
   l.floor_frontiers = m.boolean("floor_frontiers", l.floor_frontiers);
+  l.floor_frontiers_whole_map = m.boolean("floor_frontiers_whole_map", l.floor_frontiers_whole_map);
   l.reach_attempts = integer(m, "reach_attempts", l.reach_attempts);
   l.reach_radius_m = m.number("reach_radius_m", l.reach_radius_m);
   l.candidate_refresh_m = m.number("candidate_refresh_m", l.candidate_refresh_m);

@@ -106,6 +106,7 @@ Section loop(const explore::LoopConfig& l) {
       .flag("frontier_approach", l.frontier_approach)
       .flag("reach_plan", l.reach_plan)
       .flag("floor_frontiers", l.floor_frontiers)
+      .flag("floor_frontiers_whole_map", l.floor_frontiers_whole_map)
       .whole("reach_attempts", l.reach_attempts)
       .real("reach_radius_m", l.reach_radius_m)
       .real("candidate_refresh_m", l.candidate_refresh_m)

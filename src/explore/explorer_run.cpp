@@ -6,6 +6,7 @@
 
 #include "explorer_impl.h"
 
+#include "gg/explore/floor_edges.h"
 #include "gg/explore/frontier_target.h"
 
 namespace gg::explore {
@@ -177,13 +178,21 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   // The local stage has just looked around the robot and found nothing worth driving to.
   graph.cleanCandidates(sensor.head<2>(), config.loop.clean_radius_m);
   if (config.loop.floor_frontiers) {
-    // The other levels' frontiers in the window (floor_edges.h): only here, where the robot's
-    // own level has nothing left nearby, as the column walks cost a scan's time.
+    // The other levels' frontiers in the window (floor_edges.h), or in the whole map
+    // (LoopConfig::floor_frontiers_whole_map): only here, where the robot's own level has
+    // nothing left nearby, as the column walks cost a scan's time.
     const map::RobotConfig& r = config.robot;
-    const Vec3 half = config.gain.window_half_extent_m;
+    const double ground = sensor.z() - r.sensor_height;
+    Vec3 center = sensor, half = config.gain.window_half_extent_m;
+    if (config.loop.floor_frontiers_whole_map) {
+      const Aabb box = knownBox(*map);
+      center = 0.5 * (box.min + box.max);
+      half = 0.5 * (box.max - box.min);
+      half.z() = std::max(box.max.z() - ground, ground - box.min.z());
+    }
     map->updateInner();  // the classifier's FCL check prunes its descent on inner nodes
     frontiers.addFloorEdges(
-        *map, sensor, sensor.z() - r.sensor_height, half.head<2>(), half.z(),
+        *map, center, ground, half.head<2>(), half.z(),
         {r.sensor_height, r.max_step, r.ground_clearance + r.body_height},
         [&](const Vec3& p) {
           return classifier->classify(p, pose.yaw).state == map::StateClass::kFree;

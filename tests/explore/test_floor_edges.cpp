@@ -97,6 +97,29 @@ TEST(FloorEdges, TheRobotsOwnLevelIsLeftToTheSensorHeightFrontiers) {
   EXPECT_EQ(edgesOf(w.map, 0.2).size(), 10u);
 }
 
+TEST(FloorEdges, TheKnownBoxHoldsEveryKnownVoxelAndFindsEdgesBeyondAWindow) {
+  PlatformMap w;
+  // Voxels known: x 0..19, y -1..10, z -1..6 (the walls' tops); faces included.
+  const Aabb box = knownBox(w.map);
+  const Aabb expected{Vec3(0.0, -kRes, -kRes), Vec3(20 * kRes, 11 * kRes, 7 * kRes)};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_LE(box.min[a], expected.min[a] + 1e-9) << a;
+    EXPECT_GE(box.min[a], expected.min[a] - kRes - 1e-9) << a;
+    EXPECT_GE(box.max[a], expected.max[a] - 1e-9) << a;
+    EXPECT_LE(box.max[a], expected.max[a] + kRes + 1e-9) << a;
+  }
+  // A robot 20 m away: its window (15 m each way) holds no edge; the known box holds all ten.
+  std::size_t in_window = 0, in_box = 0;
+  findFloorEdges(w.map, Vec2(-20.0 - 15.0, -15.0), Vec2(-20.0 + 15.0, 15.0), -5.0, 5.0, 0.0,
+                 shape(), [&](const Vec3&) { ++in_window; });
+  findFloorEdges(w.map, box.min.head<2>(), box.max.head<2>(), box.min.z(), box.max.z(), 0.0,
+                 shape(), [&](const Vec3&) { ++in_box; });
+  EXPECT_EQ(in_window, 0u);
+  EXPECT_EQ(in_box, 10u);
+  const map::OccupancyMap empty{map::MapConfig{}};
+  EXPECT_EQ(knownBox(empty).volume(), 0.0);
+}
+
 TEST(FloorEdges, AnEdgeMovesOnAsTheContinuationIsSeen) {
   PlatformMap w;
   // The next row of the continuation is observed: its top at 0.6 m, free above.

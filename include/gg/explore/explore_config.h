@@ -80,6 +80,14 @@ struct LoopConfig {
   /// outdoor, 600 s: 96.8 -> 73.8 %); the multi-storey explore configs turn it on (without it
   /// the robot never climbs a ramp it has not seen whole: garage, issue 23).
   bool floor_frontiers = false;
+  /// With floor_frontiers: look for the floor edges in the box of the map's known voxels, not
+  /// only in the window around the robot. A robot whose global iterations all happen more than
+  /// a window away from a ramp it saw never registers the ramp's edges (the garage's second
+  /// ramp, along the wall of the deck it rises from). Off by default: on the garage it helped
+  /// one run of six and broke two, and it costs more (the global stage's 95th-percentile
+  /// time per iteration 142-472 ms against 65-78 ms with the window;
+  /// docs/results/2026-12-25-floor-returns.md).
+  bool floor_frontiers_whole_map = false;
   int reach_attempts = 4000;
   double reach_radius_m = 1.0;
   /// On entering the global stage, candidates this close (x/y) to the robot are dropped: the

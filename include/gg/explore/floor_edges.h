@@ -48,6 +48,11 @@ void findFloorEdges(const map::OccupancyMap& map, const Vec2& lo, const Vec2& hi
                     double z_hi, double skip_ground, const FloorEdgeShape& shape,
                     const std::function<void(const Vec3&)>& found);
 
+/// The box of `map`'s known voxels (world frame, their faces included): where findFloorEdges
+/// looks with LoopConfig::floor_frontiers_whole_map. An empty map gives an empty box at the
+/// frame's origin.
+Aabb knownBox(const map::OccupancyMap& map);
+
 }  // namespace gg::explore
 
 #endif  // GG_EXPLORE_FLOOR_EDGES_H_
