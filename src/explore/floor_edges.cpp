@@ -106,13 +106,11 @@ void findFloorEdges(const map::OccupancyMap& map, const Vec2& lo, const Vec2& hi
 Aabb knownBox(const map::OccupancyMap& map) {
   const octomap::OcTree& tree = *map.octree();
   if (tree.size() == 0) return Aabb{map.frameOrigin(), map.frameOrigin()};
-  // OctoMap's bounds are of its leaves' centres (pruned leaves count as their box's centre), so
-  // a voxel of margin holds their faces.
+  // OctoMap's bounds are its leaves' boxes' (a pruned leaf's box is the whole of it).
   double x0 = 0.0, y0 = 0.0, z0 = 0.0, x1 = 0.0, y1 = 0.0, z1 = 0.0;
   tree.getMetricMin(x0, y0, z0);
   tree.getMetricMax(x1, y1, z1);
-  const double r = map.resolution();
-  return Aabb{map.toWorld(Vec3(x0, y0, z0)).array() - r, map.toWorld(Vec3(x1, y1, z1)).array() + r};
+  return Aabb{map.toWorld(Vec3(x0, y0, z0)), map.toWorld(Vec3(x1, y1, z1))};
 }
 
 }  // namespace gg::explore

@@ -103,10 +103,8 @@ TEST(FloorEdges, TheKnownBoxHoldsEveryKnownVoxelAndFindsEdgesBeyondAWindow) {
   const Aabb box = knownBox(w.map);
   const Aabb expected{Vec3(0.0, -kRes, -kRes), Vec3(20 * kRes, 11 * kRes, 7 * kRes)};
   for (int a = 0; a < 3; ++a) {
-    EXPECT_LE(box.min[a], expected.min[a] + 1e-9) << a;
-    EXPECT_GE(box.min[a], expected.min[a] - kRes - 1e-9) << a;
-    EXPECT_GE(box.max[a], expected.max[a] - 1e-9) << a;
-    EXPECT_LE(box.max[a], expected.max[a] + kRes + 1e-9) << a;
+    EXPECT_NEAR(box.min[a], expected.min[a], 1e-9) << a;
+    EXPECT_NEAR(box.max[a], expected.max[a], 1e-9) << a;
   }
   // A robot 20 m away: its window (15 m each way) holds no edge; the known box holds all ten.
   std::size_t in_window = 0, in_box = 0;
