@@ -83,10 +83,10 @@ struct LoopConfig {
   /// With floor_frontiers: look for the floor edges in the box of the map's known voxels, not
   /// only in the window around the robot. A robot whose global iterations all happen more than
   /// a window away from a ramp it saw never registers the ramp's edges (the garage's second
-  /// ramp, along the wall of the deck it rises from). Off by default: on the garage it helped
-  /// one run of six and broke two, and it costs more (the global stage's 95th-percentile
-  /// time per iteration 142-472 ms against 65-78 ms with the window;
-  /// docs/results/2026-12-25-floor-returns.md).
+  /// ramp, along the wall of the deck it rises from). Off by default: on the garage (seeds 1-5,
+  /// both gains) 5 of 10 runs explored every storey against 6 of 10 with the window, and it costs
+  /// more (the global stage's 95th-percentile time per iteration 142-472 ms against 65-78 ms with
+  /// the window; docs/results/2026-12-25-floor-returns.md).
   bool floor_frontiers_whole_map = false;
   int reach_attempts = 4000;
   double reach_radius_m = 1.0;
