@@ -97,7 +97,7 @@ gg_add_library(explore
           explore/robot_driver.cpp explore/frontiers.cpp explore/floor_edges.cpp explore/explorer.cpp
           explore/explorer_run.cpp explore/explorer_frontiers.cpp
           explore/contact_sensing.cpp explore/frontier_target.cpp
-          explore/relocation_attempts.cpp explore/explore_output.cpp
+          explore/relocation_attempts.cpp explore/explore_output.cpp explore/explore_rasters.cpp
           explore/graph_reach_meter.cpp
   INCLUDE_DIRS ${GG_CORE_INCLUDE}
   PUBLIC_DEPS gg::map gg::world gg::sensor gg::gain gg::planners_gain gg::io

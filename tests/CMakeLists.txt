@@ -29,6 +29,7 @@ gg_add_test(test_gg_world SOURCES world/test_world.cpp world/test_mesh_voxelizer
 gg_add_test(test_gg_explore SOURCES explore/test_coverage_meter.cpp explore/test_loop_parts.cpp
                                    explore/test_global_stage.cpp explore/test_graph_reach_meter.cpp
                                    explore/test_storey_coverage.cpp explore/test_floor_edges.cpp
+                                   explore/test_storey_pictures.cpp
             DEPS gg::explore gg::config)
 gg_add_test(test_gg_bench SOURCES bench/test_benchmark_log.cpp bench/test_planner_problem.cpp
             bench/test_campaign_sweep.cpp bench/test_campaign_runner.cpp

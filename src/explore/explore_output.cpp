@@ -12,6 +12,7 @@
 
 #include "gg/common/atomic_file.h"
 #include "gg/common/error.h"
+#include "gg/hull/hull_input.h"
 
 namespace gg::explore {
 
@@ -198,13 +199,16 @@ std::string coverageCsv(const explore::ExploreResult& r) {
   return o.str();
 }
 
-std::string trajectoryCsv(const explore::ExploreResult& r) {
+std::string trajectoryCsv(const explore::ExploreResult& r, const std::vector<int>& storeys) {
+  const bool with_storey = !storeys.empty();
   std::ostringstream o;
-  o << "t_s,x,y,z,yaw,stage\n";
-  for (const explore::TrajectorySample& s : r.trajectory) {
+  o << "t_s,x,y,z,yaw,stage" << (with_storey ? ",storey" : "") << '\n';
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+    const explore::TrajectorySample& s = r.trajectory[k];
     o << fixed(s.t_s, 2) << ',' << fixed(s.sensor.x(), 4) << ',' << fixed(s.sensor.y(), 4) << ','
-      << fixed(s.sensor.z(), 4) << ',' << fixed(s.yaw, 4) << ',' << explore::toString(s.stage)
-      << '\n';
+      << fixed(s.sensor.z(), 4) << ',' << fixed(s.yaw, 4) << ',' << explore::toString(s.stage);
+    if (with_storey) o << ',' << (k < storeys.size() ? storeys[k] : -1);
+    o << '\n';
   }
   return o.str();
 }
@@ -237,52 +241,6 @@ std::string phaseTimesCsv(const explore::ExploreResult& r) {
   return o.str();
 }
 
-io::RgbImage truthRaster(const world::GroundTruth& /*truth*/, const world::FloorAnalysis& floor) {
-  io::RgbImage img;
-  img.width = floor.nx;
-  img.height = floor.ny;
-  img.rgb.assign(static_cast<std::size_t>(img.width) * img.height * 3, 30);
-  using Column = world::FloorAnalysis::Column;
-  for (int j = 0; j < floor.ny; ++j) {
-    for (int i = 0; i < floor.nx; ++i) {
-      const std::size_t id = floor.index(i, j);
-      const int row = floor.ny - 1 - j;
-      if (floor.reachable[id]) {
-        img.set(i, row, 170, 220, 170);
-      } else if (floor.columns[id] == Column::kObstacle) {
-        img.set(i, row, 90, 90, 90);
-      } else if (floor.columns[id] == Column::kFloor) {
-        img.set(i, row, 215, 215, 215);
-      }
-    }
-  }
-  return img;
-}
-
-io::RgbImage mapRaster(const world::GroundTruth& truth, const world::FloorAnalysis& floor,
-                       const map::OccupancyMap& map, const map::RobotConfig& robot) {
-  io::RgbImage img;
-  img.width = floor.nx;
-  img.height = floor.ny;
-  img.rgb.assign(static_cast<std::size_t>(img.width) * img.height * 3, 128);
-  for (int j = 0; j < floor.ny; ++j) {
-    for (int i = 0; i < floor.nx; ++i) {
-      const std::size_t id = floor.index(i, j);
-      // The voxel at sensor height above the column's ground (the start's floor where the
-      // column has no reachable ground): the slab observed coverage counts.
-      const double ground =
-          std::isfinite(floor.ground[id]) ? floor.ground[id] : floor.start_ground_z;
-      Vec3 p = truth.grid().cellCenter(world::Index3(i, j, 0));
-      p.z() = map.groundLevel(ground) + robot.sensor_height;
-      const CellState s = map.cellState(p);
-      const int row = floor.ny - 1 - j;
-      if (s == CellState::kFree) img.set(i, row, 255, 255, 255);
-      if (s == CellState::kOccupied) img.set(i, row, 0, 0, 0);
-    }
-  }
-  return img;
-}
-
 std::string rasterJson(const world::GroundTruth& truth) {
   const world::DenseGrid& g = truth.grid();
   const Aabb b = g.bounds();
@@ -297,17 +255,37 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& v,
                    const world::GroundTruth& truth, const world::FloorAnalysis& floor,
                    const map::RobotConfig& robot, const std::string& method) {
   fs::create_directories(dir);
-  const auto path = [&dir](const char* name) { return (fs::path(dir) / name).string(); };
+  const auto path = [&dir](const std::string& name) { return (fs::path(dir) / name).string(); };
+  const bool storeys = floor.storeys.size() > 1;
+  const int robot_storey = world::storeyUnder(truth, floor, v.sensor, robot.sensor_height);
+  // Several storeys: the snapshot shows the robot's storey (its nearest storey by mean ground
+  // when it stands off the reachable floor, on a ramp's edge say); every storey's map is written
+  // too, for the plotting script's storey selector.
+  int shown = robot_storey;
+  if (storeys && shown < 0) {
+    const double ground = v.sensor.z() - robot.sensor_height;
+    shown = 0;
+    for (std::size_t k = 1; k < floor.storeys.size(); ++k) {
+      if (std::abs(floor.storeys[k].mean_ground - ground) <
+          std::abs(floor.storeys[shown].mean_ground - ground)) {
+        shown = static_cast<int>(k);
+      }
+    }
+  }
   std::ostringstream js;
   js << "{\"iteration\": " << v.record.iteration << ", \"t_s\": " << num(v.record.t_s)
      << ", \"robot\": [" << num(v.sensor.x()) << ", " << num(v.sensor.y()) << ", "
      << num(v.sensor.z()) << ", " << num(v.yaw) << "], \"method\": " << quoted(method)
      << ", \"best_node\": " << v.ranking.best << ", \"window\": [" << num(v.window.min.x()) << ", "
      << num(v.window.min.y()) << ", " << num(v.window.max.x()) << ", " << num(v.window.max.y())
-     << "]}\n";
+     << "]";
+  if (storeys) js << ", \"storey\": " << shown << ", \"storeys\": " << floor.storeys.size();
+  js << "}\n";
   writeFileAtomic(path("snapshot.json"), js.str());
+  const hull::StoreyBand band(v.tree, v.storey_band_m);
   std::ostringstream nodes;
-  nodes << "node,x,y,z,parent,graph_gain_m3,unknown_gain_m3,score\n";
+  nodes << "node,x,y,z,parent,graph_gain_m3,unknown_gain_m3,score" << (storeys ? ",storey" : "")
+        << '\n';
   for (std::size_t i = 0; i < v.tree.nodes.size(); ++i) {
     const TreeNode& n = v.tree.nodes[i];
     const double g = i < v.graph_gain.size() ? v.graph_gain[i] : 0.0;
@@ -315,7 +293,11 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& v,
     const double s = i < v.ranking.score.size() ? v.ranking.score[i] : 0.0;
     nodes << i << ',' << fixed(n.position.x(), 4) << ',' << fixed(n.position.y(), 4) << ','
           << fixed(n.position.z(), 4) << ',' << n.parent << ',' << fixed(g, 4) << ',' << fixed(u, 4)
-          << ',' << fixed(s, 6) << '\n';
+          << ',' << fixed(s, 6);
+    if (storeys) {
+      nodes << ',' << world::storeyUnder(truth, floor, n.position, robot.sensor_height);
+    }
+    nodes << '\n';
   }
   writeFileAtomic(path("nodes.csv"), nodes.str());
   std::ostringstream edges;
@@ -323,13 +305,14 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& v,
   for (const auto& [a, b] : v.tree.edges) edges << a << ',' << b << '\n';
   writeFileAtomic(path("edges.csv"), edges.str());
   std::ostringstream vch;
-  vch << "x,y,label,carried\n";
+  vch << "x,y,label,carried,in_band\n";
   for (const TreeNode& n : v.tree.nodes) {
-    vch << fixed(n.position.x(), 4) << ',' << fixed(n.position.y(), 4) << ",successful,0\n";
+    vch << fixed(n.position.x(), 4) << ',' << fixed(n.position.y(), 4) << ",successful,0,"
+        << (band.contains(n.position) ? 1 : 0) << '\n';
   }
   for (const ExpansionFailure& f : v.tree.failures) {
     vch << fixed(f.position.x(), 4) << ',' << fixed(f.position.y(), 4) << ',' << toString(f.label)
-        << ',' << (f.parent < 0 ? 1 : 0) << '\n';
+        << ',' << (f.parent < 0 ? 1 : 0) << ',' << (band.contains(f.position) ? 1 : 0) << '\n';
   }
   writeFileAtomic(path("vch.csv"), vch.str());
   std::ostringstream hull;
@@ -340,7 +323,11 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& v,
          << (v.hull.passable(i) ? 1 : 0) << '\n';
   }
   writeFileAtomic(path("hull.csv"), hull.str());
-  io::writePng(path("map.png"), mapRaster(truth, floor, v.map, robot));
+  io::writePng(path("map.png"), mapRaster(truth, floor, v.map, robot, storeys ? shown : -1));
+  for (std::size_t k = 0; storeys && k < floor.storeys.size(); ++k) {
+    io::writePng(path("map_storey_" + std::to_string(k) + ".png"),
+                 mapRaster(truth, floor, v.map, robot, static_cast<int>(k)));
+  }
 }
 
 }  // namespace gg::explore

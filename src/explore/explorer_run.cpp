@@ -17,8 +17,7 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// The run's figures per storey. A trajectory sample stands on the storey of the floor cell under
-// its sensor whose ground is within the floor analysis's layer gap of the robot's.
+// The run's figures per storey. A trajectory sample stands on the storey world::storeyUnder gives.
 std::vector<StoreyResult> storeyResults(const world::GroundTruth& truth,
                                         const world::FloorAnalysis& floor,
                                         const map::RobotConfig& robot, const ExploreResult& r,
@@ -33,12 +32,8 @@ std::vector<StoreyResult> storeyResults(const world::GroundTruth& truth,
     out[k].graph_reach = reach.storeyFraction(static_cast<int>(k));
   }
   for (const TrajectorySample& t : r.trajectory) {
-    const auto l =
-        truth.grid().localIndex(Vec3(t.sensor.x(), t.sensor.y(), truth.bounds().min.z()));
-    if (!l) continue;
-    const std::int32_t c =
-        floor.cellAt(l->x(), l->y(), t.sensor.z() - robot.sensor_height, floor.layer_gap);
-    if (c >= 0) out[floor.cells[c].storey].visited = true;
+    const int k = world::storeyUnder(truth, floor, t.sensor, robot.sensor_height);
+    if (k >= 0) out[static_cast<std::size_t>(k)].visited = true;
   }
   return out;
 }
@@ -132,7 +127,8 @@ void Explorer::Impl::snapshot(const IterationRecord& rec) {
                           gain_scratch[0],
                           gain_scratch[1],
                           Aabb{sensor - half, sensor + half},
-                          *map};
+                          *map,
+                          config.hull.storey_band_m};
   hooks->snapshot(view);
 }
 

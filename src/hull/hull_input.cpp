@@ -11,16 +11,13 @@ namespace gg::hull {
 std::vector<HullPoint> collectHullPoints(const ExplorationTree& tree, double storey_band) {
   std::vector<HullPoint> points;
   points.reserve(tree.nodes.size() + tree.failures.size());
-  // Nodes and failures are sensor positions, so their heights compare with the root's directly.
-  const bool split = storey_band > 0.0 && tree.root >= 0 &&
-                     static_cast<std::size_t>(tree.root) < tree.nodes.size();
-  const double z = split ? tree.nodes[static_cast<std::size_t>(tree.root)].position.z() : 0.0;
-  const auto keep = [&](const Vec3& p) { return !split || std::abs(p.z() - z) <= storey_band; };
+  const StoreyBand band(tree, storey_band);
   for (const TreeNode& n : tree.nodes) {
-    if (keep(n.position)) points.push_back({n.position.head<2>(), PointLabel::kSuccessful});
+    if (band.contains(n.position))
+      points.push_back({n.position.head<2>(), PointLabel::kSuccessful});
   }
   for (const ExpansionFailure& f : tree.failures) {
-    if (keep(f.position)) points.push_back({f.position.head<2>(), f.label});
+    if (band.contains(f.position)) points.push_back({f.position.head<2>(), f.label});
   }
   return points;
 }

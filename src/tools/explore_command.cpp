@@ -189,6 +189,16 @@ Command addExploreCommand(CLI::App& app) {
     writeFileAtomic((out / "top" / "raster.json").string(), explore::rasterJson(truth));
     io::writePng((out / "top" / "truth.png").string(),
                  explore::truthRaster(truth, explorer.floor()));
+    // A world of several storeys: one view per storey as well, which the pictures draw side by
+    // side.
+    const std::size_t storeys = explorer.floor().storeys.size();
+    const auto storeyPng = [&out](const char* what, std::size_t k) {
+      return (out / "top" / (std::string(what) + "_storey_" + std::to_string(k) + ".png")).string();
+    };
+    for (std::size_t k = 0; storeys > 1 && k < storeys; ++k) {
+      io::writePng(storeyPng("truth", k),
+                   explore::truthRaster(truth, explorer.floor(), static_cast<int>(k)));
+    }
 
     const std::string method = gain::toString(c.gain.method);
     const bool tty = isatty(fileno(stderr)) != 0;
@@ -261,12 +271,18 @@ Command addExploreCommand(CLI::App& app) {
     run_key += start_key;
     info.config_hash = explore::fnv1a(run_key, explore::fnv1a(config_text));
     writeFileAtomic((out / "coverage.csv").string(), explore::coverageCsv(r));
-    writeFileAtomic((out / "trajectory.csv").string(), explore::trajectoryCsv(r));
+    writeFileAtomic(
+        (out / "trajectory.csv").string(),
+        explore::trajectoryCsv(r, explore::sampleStoreys(truth, explorer.floor(), c.robot, r)));
     writeFileAtomic((out / "iterations.csv").string(), explore::iterationsCsv(r));
     writeFileAtomic((out / "phase_times.csv").string(), explore::phaseTimesCsv(r));
     explorer.map().writeBinary((out / "map.bt").string());
     io::writePng((out / "top" / "map.png").string(),
                  explore::mapRaster(truth, explorer.floor(), explorer.map(), c.robot));
+    for (std::size_t k = 0; storeys > 1 && k < storeys; ++k) {
+      io::writePng(storeyPng("map", k), explore::mapRaster(truth, explorer.floor(), explorer.map(),
+                                                           c.robot, static_cast<int>(k)));
+    }
     // metrics.json last: its presence says every other file is complete.
     writeFileAtomic((out / "metrics.json").string(), explore::metricsJson(r, info, c));
     if (!o->no_pictures) drawPictures(out.string());

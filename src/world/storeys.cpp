@@ -162,4 +162,12 @@ void labelStoreys(FloorAnalysis& f, const std::vector<std::array<std::int32_t, 4
   f.start_storey = f.cells[0].storey;
 }
 
+int storeyUnder(const GroundTruth& truth, const FloorAnalysis& floor, const Vec3& sensor,
+                double sensor_height) {
+  const auto l = truth.grid().localIndex(Vec3(sensor.x(), sensor.y(), truth.bounds().min.z()));
+  if (!l) return -1;
+  const std::int32_t c = floor.cellAt(l->x(), l->y(), sensor.z() - sensor_height, floor.layer_gap);
+  return c < 0 ? -1 : floor.cells[c].storey;
+}
+
 }  // namespace gg::world

@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Writes a synthetic but format-complete `graphgain explore` output directory for plot tests.
 
-Usage: tests/scripts/make_explore_fixture.py OUT_DIR
+Usage: tests/scripts/make_explore_fixture.py OUT_DIR [--storeys]
 
 A 20 m x 20 m room (raster 22 m x 22 m at 0.1 m, origin (-1, -1)) with an inner wall and a
 doorway, a pillar and a closed closet (floor not reachable); a path through it in the startup,
 local and global stages; coverage, iterations and phase times (with shadow gain times); one
-snapshot (iteration 17) with a 50-node RRG, a hull and V_ch points of all four labels. Only
+snapshot (iteration 17) with a 50-node RRG, a hull and V_ch points of all four labels. With
+--storeys, a second storey as `graphgain explore` writes it for a world of several: a deck over
+the west half at 3 m (per-storey rasters, the trajectory's and the nodes' storey columns, V_ch's
+in_band column, the snapshot's storey and per-storey maps). Only
 the standard library is used, so it runs even where matplotlib is missing.
 """
 import json
@@ -116,10 +119,10 @@ def complete_metrics(given):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print("usage: make_explore_fixture.py OUT_DIR", file=sys.stderr)
+    if len(sys.argv) not in (2, 3) or sys.argv[2:] not in ([], ["--storeys"]):
+        print("usage: make_explore_fixture.py OUT_DIR [--storeys]", file=sys.stderr)
         return 2
-    out = sys.argv[1]
+    out, storeys = sys.argv[1], sys.argv[2:] == ["--storeys"]
     rng = random.Random(7)
     snap = os.path.join(out, "snapshots", "iter_00017")
     os.makedirs(os.path.join(out, "top"), exist_ok=True)
@@ -221,9 +224,52 @@ def main():
         "distance_m": cov[-1][4], "collisions": 0, "time_to_95_s": round(t95, 2),
         "time_to_99_s": None, "max_speed_mps": 2.0, "replan_period_s": 2.0,
         "wall": {"sim_speed": 12.5}})
+    if storeys:
+        add_storey(out, snap, metrics)
     with open(os.path.join(out, "metrics.json"), "w") as f:
         json.dump(metrics, f, indent=2)
     return 0
+
+
+def rewrite_csv(path, column, value):
+    """Adds `column` to a CSV written above, with value(row number from 0, fields) per row."""
+    with open(path) as f:
+        rows = [line.rstrip("\n").split(",") for line in f]
+    with open(path, "w") as f:
+        f.write(",".join(rows[0] + [column]) + "\n")
+        for k, r in enumerate(rows[1:]):
+            f.write(",".join(r + [str(value(k, r))]) + "\n")
+
+
+def add_storey(out, snap, metrics):
+    """Turns the fixture into a world of two storeys: the room (storey 0) and a deck over its
+    west half (storey 1), which the robot drives on for the last third of its path."""
+    def deck(x, y):
+        return REACHABLE if 0.2 <= x < 9.8 and 0.2 <= y < 19.8 else NO_FLOOR
+    top = os.path.join(out, "top")
+    write_png(os.path.join(top, "truth_storey_0.png"), raster(truth_at))
+    write_png(os.path.join(top, "truth_storey_1.png"), raster(deck))
+    write_png(os.path.join(top, "map_storey_0.png"), raster(lambda x, y: map_at(x, y, 16.0)))
+    write_png(os.path.join(top, "map_storey_1.png"),
+              raster(lambda x, y: FREE if deck(x, y) == REACHABLE and x < 6 else UNKNOWN))
+    for k in (0, 1):
+        write_png(os.path.join(snap, f"map_storey_{k}.png"), raster(lambda x, y: map_at(x, y, 10.3 - 4 * k)))
+    traj = os.path.join(out, "trajectory.csv")
+    samples = sum(1 for _ in open(traj)) - 1
+    rewrite_csv(traj, "storey", lambda k, r: 1 if k >= 2 * samples // 3 else 0)
+    rewrite_csv(os.path.join(snap, "nodes.csv"), "storey", lambda k, r: 1 if k % 5 == 4 else 0)
+    vch_rows = sum(1 for _ in open(os.path.join(snap, "vch.csv"))) - 1
+    rewrite_csv(os.path.join(snap, "vch.csv"), "in_band", lambda k, r: 0 if k >= vch_rows - 3 else 1)
+    path = os.path.join(snap, "snapshot.json")
+    js = json.load(open(path))
+    js.update({"storey": 0, "storeys": 2})
+    with open(path, "w") as f:
+        json.dump(js, f)
+    metrics["storeys"] = [
+        {"storey": 0, "mean_ground_z": 0.0, "reachable_area_m2": 330.0, "observed_coverage": 0.97,
+         "graph_reach": 0.93, "visited": True},
+        {"storey": 1, "mean_ground_z": 3.0, "reachable_area_m2": 180.0, "observed_coverage": 0.4,
+         "graph_reach": 0.2, "visited": True}]
 
 
 if __name__ == "__main__":

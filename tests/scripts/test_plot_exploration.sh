@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Smoke test of scripts/plot_exploration: builds a synthetic exploration directory with
 # make_explore_fixture.py, plots it and checks that every expected picture is a non-empty PNG of
-# a readable size, that --no-snapshots/--snapshots-only select the right pictures, and that bad
-# input gives exit code 2 with a one-line message naming the file (exit 3 without matplotlib).
+# a readable size, that --no-snapshots/--snapshots-only select the right pictures, that a world
+# of two storeys gets a trajectory panel per storey and a snapshot per selected storey
+# (--storey), and that bad input gives exit code 2 with a one-line message naming the file
+# (exit 3 without matplotlib).
 # Usage: tests/scripts/test_plot_exploration.sh OUT_DIR   (only OUT_DIR/plot_* is written)
 # Exit 0 = passed, 1 = failed, 77 = skipped (python3-matplotlib missing for /usr/bin/python3).
 set -uo pipefail
@@ -19,6 +21,9 @@ check() {  # check DESCRIPTION COMMAND...: runs COMMAND, counts and reports the 
   local what="$1"
   shift
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $what" >&2; fi
+}
+png_width() {  # png_width FILE: the width in pixels from the IHDR chunk
+  od -An -tu1 -j16 -N4 "$1" | awk '{print $1*16777216 + $2*65536 + $3*256 + $4}'
 }
 is_png() {  # is_png FILE: exists, PNG signature, at least 1000 x 600 pixels
   [ -s "$1" ] || { echo "$1: missing or empty" >&2; return 1; }
@@ -44,7 +49,7 @@ no_leftovers() {  # no_leftovers DIR: no temporary files of the atomic writes re
 }
 
 fixture="$out/plot_fixture"
-rm -rf "$fixture" "$out/plot_no_snapshots" "$out/plot_snapshots_only" "$out/plot_bad"
+rm -rf "$fixture" "$out/plot_no_snapshots" "$out/plot_snapshots_only" "$out/plot_bad" "$out/plot_storeys"
 "$here/make_explore_fixture.py" "$fixture" || { echo "FAILED: make_explore_fixture.py" >&2; exit 1; }
 cp -r "$fixture" "$out/plot_no_snapshots"
 cp -r "$fixture" "$out/plot_snapshots_only"
@@ -78,6 +83,29 @@ check "--no-snapshots writes no snapshot" test ! -e "$out/plot_no_snapshots/pict
 check "--snapshots-only exits 0" test $? -eq 0
 check "--snapshots-only writes the snapshot" is_png "$out/plot_snapshots_only/pictures/snapshot_00017.png"
 check "--snapshots-only writes no trajectory" test ! -e "$out/plot_snapshots_only/pictures/trajectory.png"
+
+# Two storeys: one trajectory panel per storey (a picture half as wide again as the one-panel
+# picture), the snapshot at the robot's storey and, with --storey, at another.
+storeys="$out/plot_storeys"
+"$here/make_explore_fixture.py" "$storeys" --storeys || { echo "FAILED: make_explore_fixture.py --storeys" >&2; exit 1; }
+"$plot" "$storeys"
+check "two storeys: exits 0" test $? -eq 0
+check "two storeys: trajectory.png" is_png "$storeys/pictures/trajectory.png"
+wider() {  # the two-panel trajectory picture is at least 1.4 times as wide as the one-panel one
+  local one two
+  one="$(png_width "$fixture/pictures/trajectory.png")"
+  two="$(png_width "$storeys/pictures/trajectory.png")"
+  [ $((10 * two)) -ge $((14 * one)) ] || { echo "widths $one (one storey) and $two (two)" >&2; return 1; }
+}
+check "two storeys: a trajectory panel per storey" wider
+check "two storeys: snapshot_00017.png" is_png "$storeys/pictures/snapshot_00017.png"
+"$plot" "$storeys" --snapshots-only --storey 1
+check "--storey 1 exits 0" test $? -eq 0
+check "--storey 1 writes snapshot_00017_storey_1.png" is_png "$storeys/pictures/snapshot_00017_storey_1.png"
+check "--storey 2 of two storeys" fails_with 2 snapshot.json "$storeys" --snapshots-only --storey 2
+check "--storey 0 of one storey" fails_with 2 snapshot.json "$fixture" --snapshots-only --storey 0
+rm "$storeys/top/map_storey_1.png"
+check "two storeys: missing map_storey_1.png" fails_with 2 map_storey_1.png "$storeys" --no-snapshots
 
 # Bad input: exit 2 and a one-line message naming the file.
 bad="$out/plot_bad"

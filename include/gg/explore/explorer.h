@@ -198,6 +198,8 @@ struct SnapshotView {
   const std::vector<double>& unknown_gain;  ///< Per node, m^3.
   Aabb window;
   const map::OccupancyMap& map;
+  /// The hull's storey band (HullConfig::storey_band_m): which of the tree's points it holds.
+  double storey_band_m = 0.0;
 };
 
 /// A local planning problem as the planner saw it, handed to Hooks::problem right after the

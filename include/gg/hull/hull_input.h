@@ -2,6 +2,7 @@
 #define GG_HULL_HULL_INPUT_H_
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "gg/common/exploration_tree.h"
@@ -24,10 +25,31 @@ inline bool isUsableHullPosition(const Vec2& p) {
   return std::abs(p.x()) <= kMaxHullCoordinate && std::abs(p.y()) <= kMaxHullCoordinate;
 }
 
+/// The height band of a tree's root storey: the points collectHullPoints keeps with a
+/// `storey_band` > 0 (HullConfig::storey_band_m). Nodes and failures are sensor positions, so
+/// their heights compare with the root's directly.
+class StoreyBand {
+ public:
+  /// The band around `tree`'s root; it holds every point when `storey_band` <= 0 or the tree has
+  /// no root.
+  StoreyBand(const ExplorationTree& tree, double storey_band)
+      : split_(storey_band > 0.0 && tree.root >= 0 &&
+               static_cast<std::size_t>(tree.root) < tree.nodes.size()),
+        z_(split_ ? tree.nodes[static_cast<std::size_t>(tree.root)].position.z() : 0.0),
+        band_(storey_band) {}
+  /// Whether `p` lies on the root's storey (within the band of its height).
+  bool contains(const Vec3& p) const { return !split_ || std::abs(p.z() - z_) <= band_; }
+
+ private:
+  bool split_;
+  double z_;
+  double band_;
+};
+
 /// V_ch = V_rrt ∪ V_fail: every tree node (label successful, the root included) followed by
 /// every failure record (its own label), in container order, projected to x/y. With
 /// `storey_band` > 0, only the points within that height of the root's (HullConfig::
-/// storey_band_m): the root's storey.
+/// storey_band_m): the root's storey (StoreyBand).
 std::vector<HullPoint> collectHullPoints(const ExplorationTree& tree, double storey_band = 0.0);
 
 /// Grid down-sampling (the paper's voxel filter, without PCL's label averaging).

@@ -114,6 +114,13 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
 void labelStoreys(FloorAnalysis& floor, const std::vector<std::array<std::int32_t, 4>>& links,
                   double resolution);
 
+/// The storey a robot with its sensor at `sensor` (world frame) stands on: that of the reachable
+/// floor cell of the column under the sensor whose ground lies within the layer gap of
+/// `sensor.z - sensor_height`; -1 off the reachable floor or the world. The loop's figures per
+/// storey, the trajectory's storey column and the snapshots' storey all use this one rule.
+int storeyUnder(const GroundTruth& truth, const FloorAnalysis& floor, const Vec3& sensor,
+                double sensor_height);
+
 /// Slope limit of a level cell for labelStoreys (degrees).
 constexpr double kStoreyMaxSlopeDeg = 5.0;
 /// Baseline each way over which labelStoreys measures a cell's slope (m).
