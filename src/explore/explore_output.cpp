@@ -97,6 +97,7 @@ std::string metricsJson(const explore::ExploreResult& r, const RunInfo& info,
   o << "  \"shadow_gain\": " << (info.shadow_gain ? "true" : "false") << ",\n";
   o << "  \"completed\": " << (r.completed ? "true" : "false") << ",\n";
   o << "  \"termination_reason\": " << quoted(explore::toString(r.termination)) << ",\n";
+  o << "  \"returned_home\": " << (r.returned_home ? "true" : "false") << ",\n";
   o << "  \"sim_time_s\": " << num(r.sim_time_s) << ",\n";
   o << "  \"time_to_95_s\": " << optionalNum(r.time_to_95_s) << ",\n";
   o << "  \"time_to_99_s\": " << optionalNum(r.time_to_99_s) << ",\n";

@@ -89,6 +89,11 @@ struct Explorer::Impl {
   // with `reason` (unless it removed no frontier and `record_if_none` is false: the global stage's
   // clean at the robot).
   void giveUpFrontier(const Vec3& at, const char* reason, bool record_if_none = true);
+  // The least height between two floors the robot could stand on (its body's top above the
+  // ground, as world::FloorAnalysis::layer_gap): nodes within it of the robot stand on its storey.
+  double layerGap() const { return config.robot.ground_clearance + config.robot.body_height; }
+  // The global node the way home starts from.
+  int homeStart();
   // Drives back to the start along the global graph (LoopConfig::return_home).
   std::optional<Termination> returnHome();
   void finish(Termination why);

@@ -203,7 +203,7 @@ std::optional<Termination> Explorer::Impl::globalIteration(IterationRecord& rec,
   if (reachFrontiersHere(rec)) return std::nullopt;
   giveUpFrontier(sensor, "no_viewpoint_here", /*record_if_none=*/false);
   relocation_frontier.reset();
-  const int from = root_node >= 0 ? root_node : graph.nearest(sensor);
+  const int from = root_node >= 0 ? root_node : graph.nearest(sensor, layerGap());
   // No frontier left anywhere and no coverage gain for a watchdog period: explored out. A
   // watchdog escape always meets the second condition (the watchdog fires on it, at this t); an
   // escape of the distance rule need not (a gain below its 0.2 % may be recent): it relocates,
@@ -299,20 +299,42 @@ void Explorer::Impl::dropBlockedEdges(const std::vector<int>& path) {
   driver->clearPath();
 }
 
+int Explorer::Impl::homeStart() {
+  // A node of the robot's own deck (the 3-D nearest may lie on the deck below) that its map lets
+  // it drive to in a straight line, nearest first within the link radius: the leg from the robot
+  // to the path's first node is no graph edge, so a blocked one was never removed and every
+  // attempt met it again (garage, Unknown Gain seed 2: 7 of 20 attempts on one leg).
+  map->updateInner();  // FCL prunes its descent on inner nodes
+  const int near = graph.nearestWithin(
+      sensor, std::max(config.loop.link_radius_m, 2.0 * map->resolution()), layerGap(), [&](int i) {
+        return classifier->classifyEdge(sensor, graph.nodes()[i], pose.yaw).state ==
+               map::StateClass::kFree;
+      });
+  return near >= 0 ? near : graph.nearest(sensor, layerGap());
+}
+
 std::optional<Termination> Explorer::Impl::returnHome() {
   // Along the global graph to its first node, the start's root; a path the robot's map shows
-  // blocked loses its blocked edges and is planned again, a bounded number of times.
+  // blocked loses its blocked edges, and an edge the ground truth refused loses that edge, as a
+  // relocation's do (afterRelocation); it is then planned again, a bounded number of times.
   for (int attempt = 0; attempt < 20; ++attempt) {
-    const std::vector<int> home = graph.shortestPath(graph.nearest(sensor), 0);
+    const std::vector<int> home = graph.shortestPath(homeStart(), 0);
     if (home.empty()) break;
     std::vector<Vec3> waypoints;
     for (int n : home) waypoints.push_back(graph.nodes()[n]);
     driver->setPath(waypoints);
     const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
     if (d == Drive::kStopped) return std::nullopt;
-    if (d == Drive::kReached) return Termination::kReturnedHome;
+    if (d == Drive::kReached) {
+      result.returned_home = true;
+      return Termination::kReturnedHome;
+    }
     if (d == Drive::kObstacle) dropBlockedEdges(home);
-    if (d == Drive::kBlocked) break;
+    if (d == Drive::kBlocked) {
+      // A refusal beside a ramp's top on the way down from a deck ended the way home before.
+      if (blocked_index < 1 || blocked_index >= home.size()) break;
+      graph.removeEdge(home[blocked_index - 1], home[blocked_index]);
+    }
   }
   // No way home on the graph: explored out all the same.
   return Termination::kNoCandidates;
@@ -397,6 +419,17 @@ ExploreResult Explorer::run(const Hooks& hooks) {
     if (drive_local &&
         s.drive(Stage::kLocal, s.config.loop.replan_period_s) != Impl::Drive::kPeriod) {
       s.driver->clearPath();
+    }
+  }
+  // An exploration that stalled or drove without gain is explored out too (most garage runs end
+  // so, every storey seen or not): with return_home the robot drives back from there as well.
+  if (s.config.loop.return_home &&
+      (*end == Termination::kStalled || *end == Termination::kDrivenWithoutGain)) {
+    // The stall's reason stays the termination: returned_home (an exact solution in the
+    // benchmark's numbering) says no candidate was left, which a stall does not.
+    if (!s.returnHome()) {
+      end = s.shouldStop(iterations);  // the cap or the caller's stop met on the way home
+      if (!end) end = Termination::kSimTimeCap;
     }
   }
   s.finish(*end);

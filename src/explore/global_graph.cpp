@@ -218,17 +218,23 @@ int GlobalGraph::nearestWithin(const Vec3& p, double max_xy, double max_dz,
   return -1;
 }
 
-int GlobalGraph::nearest(const Vec3& p) const {
+int GlobalGraph::nearest(const Vec3& p, double max_dz) const {
   int best = -1;
+  int level = -1;  // the nearest within max_dz of p's height
   double best2 = std::numeric_limits<double>::infinity();
+  double level2 = best2;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const double d2 = (nodes_[i] - p).squaredNorm();
     if (d2 < best2) {
       best2 = d2;
       best = static_cast<int>(i);
     }
+    if (d2 < level2 && std::abs(nodes_[i].z() - p.z()) <= max_dz) {
+      level2 = d2;
+      level = static_cast<int>(i);
+    }
   }
-  return best;
+  return level >= 0 ? level : best;
 }
 
 }  // namespace gg::explore

@@ -331,6 +331,7 @@ TEST(Explorer, ReturnsHomeWhenAsked) {
   Explorer explorer(l.truth, l.config);
   const ExploreResult r = explorer.run();
   EXPECT_EQ(r.termination, Termination::kReturnedHome);
+  EXPECT_TRUE(r.returned_home);
   EXPECT_TRUE(r.completed);
   ASSERT_FALSE(r.trajectory.empty());
   const Vec3& end = r.trajectory.back().sensor;

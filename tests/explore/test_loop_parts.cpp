@@ -190,6 +190,21 @@ TEST(GlobalGraph, MergesRepeatedNodesAndKeepsEdgesOnce) {
   EXPECT_EQ(g.nearestWithin(p + Vec3(0, 0, 1.0), 5.0, 0.5, [](int) { return true; }), -1);
 }
 
+// Return home from a deck (issue #23): the path starts at a node of the robot's own deck, not at
+// the node straight below it on the deck underneath, which is nearer in 3-D.
+TEST(GlobalGraph, TheNearestNodeOnTheRobotsLevelWinsOverOneBelowIt) {
+  GlobalGraph g(0.05, 1.0);
+  // The floor's chain at sensor height 0.75 and a deck's chain 2.8 m above it.
+  g.merge(chain({Vec3(0, 0, 0.75), Vec3(5, 0, 0.75)}));
+  g.merge(chain({Vec3(2, 0, 3.55), Vec3(8, 0, 3.55)}));
+  const Vec3 robot(5.0, 0.1, 3.55);  // on the deck, 2.8 m above floor node 1, 3 m from node 2
+  EXPECT_EQ(g.nearest(robot), 1);    // 3-D: the floor node below
+  EXPECT_EQ(g.nearest(robot, 0.6), 2);
+  // Nothing on the robot's level: the nearest of all, as without the limit.
+  EXPECT_EQ(g.nearest(Vec3(5.0, 0.1, 2.0), 0.6), g.nearest(Vec3(5.0, 0.1, 2.0)));
+  EXPECT_EQ(GlobalGraph(0.05, 1.0).nearest(robot, 0.6), -1);
+}
+
 TEST(GlobalGraph, ALinkJoinsAnIslandToTheGraph) {
   GlobalGraph g(0.05, 1.0);
   g.merge(chain({Vec3(0, 0, 0.75), Vec3(1, 0, 0.75)}));

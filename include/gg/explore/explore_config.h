@@ -126,7 +126,8 @@ struct LoopConfig {
   /// courtyard: 1,132 m back and forth, 25 % observed after 900 s). 0 disables it.
   double gainless_distance_m = 200.0;
   double gainless_min_gain = 0.002;
-  /// Drive back to the start when no candidate is left (DSVP's "return home").
+  /// Drive back to the start when explored out (DSVP's "return home"): no candidate left (the
+  /// run then ends kReturnedHome), or stalled or driven without gain (which stay the ending).
   bool return_home = false;
   /// Wall-clock safety limit of one local planning iteration.
   double planner_time_limit_s = 30.0;

@@ -152,6 +152,10 @@ struct ExploreResult {
   Termination termination = Termination::kInterrupted;
   /// False only when the run was interrupted (every other ending is a finished run).
   bool completed = false;
+  /// The robot drove back to its start after exploring out (LoopConfig::return_home): after no
+  /// candidate was left (termination kReturnedHome), or after kStalled or kDrivenWithoutGain,
+  /// which stay the termination.
+  bool returned_home = false;
   double sim_time_s = 0.0;
   double distance_m = 0.0;
   Coverage coverage;                  ///< At the end.

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -56,8 +57,11 @@ class GlobalGraph {
   /// Path lengths on the graph (Dijkstra) from node `from` to every node; infinity where
   /// unreachable.
   std::vector<double> distancesFrom(int from) const;
-  /// The node nearest to `p` (3-D), or -1 on an empty graph.
-  int nearest(const Vec3& p) const;
+  /// The node nearest to `p` (3-D) among those whose height differs from p's by at most
+  /// `max_dz` (the robot's storey, with the robot's layer gap); the nearest of all when none is;
+  /// -1 on an empty graph. A node straight below on the deck under the robot can be nearer in 3-D
+  /// than one of the robot's own deck a few metres away; a path from it would start with a drop.
+  int nearest(const Vec3& p, double max_dz = std::numeric_limits<double>::infinity()) const;
   /// The node x/y-nearest to `p` within `max_xy` whose height differs by at most `max_dz`, or -1.
   int nearestWithin(const Vec3& p, double max_xy, double max_dz) const;
   /// The same search, nearest first, for the first node that `accept` takes; -1 when none.
