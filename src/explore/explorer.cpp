@@ -19,6 +19,8 @@ const char* toString(Stage s) {
       return "local";
     case Stage::kGlobal:
       return "global";
+    case Stage::kHome:
+      return "home";
   }
   return "invalid";
 }
@@ -341,7 +343,8 @@ Explorer::Impl::Drive Explorer::Impl::drive(Stage stage, double max_time_s) {
   // A global path's edges were valid in the map of their time: what lies ahead is checked
   // before the first step too, not only after the next scan (four control steps later), or the
   // robot drove into what it had just touched, again and again.
-  if (stage == Stage::kGlobal && config.loop.lookahead_m > 0.0 && obstacleAhead()) {
+  if ((stage == Stage::kGlobal || stage == Stage::kHome) && config.loop.lookahead_m > 0.0 &&
+      obstacleAhead()) {
     ++result.obstacle_stops;
     return Drive::kObstacle;
   }

@@ -323,7 +323,7 @@ std::optional<Termination> Explorer::Impl::returnHome() {
     std::vector<Vec3> waypoints;
     for (int n : home) waypoints.push_back(graph.nodes()[n]);
     driver->setPath(waypoints);
-    const Drive d = drive(Stage::kGlobal, std::numeric_limits<double>::infinity());
+    const Drive d = drive(Stage::kHome, std::numeric_limits<double>::infinity());
     if (d == Drive::kStopped) return std::nullopt;
     if (d == Drive::kReached) {
       result.returned_home = true;

@@ -336,6 +336,7 @@ TEST(Explorer, ReturnsHomeWhenAsked) {
   ASSERT_FALSE(r.trajectory.empty());
   const Vec3& end = r.trajectory.back().sensor;
   EXPECT_LT((end.head<2>() - Vec2(l.truth.start().x, l.truth.start().y)).norm(), 1.0);
+  EXPECT_EQ(r.trajectory.back().stage, Stage::kHome);  // the way home is its own stage
   EXPECT_TRUE(r.collisions.empty());
 }
 

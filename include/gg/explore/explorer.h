@@ -24,7 +24,9 @@
 namespace gg::explore {
 
 /// Which part of the loop the robot is in.
-enum class Stage { kStartup, kLocal, kGlobal };
+/// What the robot is doing: the start-up turn, the local or the global stage, or the way home
+/// (LoopConfig::return_home), which drives along the global graph as a relocation does.
+enum class Stage { kStartup, kLocal, kGlobal, kHome };
 const char* toString(Stage s);
 
 /// Why an exploration ended.
