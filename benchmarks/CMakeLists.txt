@@ -34,7 +34,8 @@ target_compile_definitions(bench_foundation PRIVATE GG_CONFIGS_DIR="${PROJECT_SO
 include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain_benchmarks.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner_benchmarks.cmake)
 
-# The exploration loop: sim speed and per-phase medians over the first simulated minute.
+# The exploration loop: sim speed and per-phase medians over the first simulated minute (the
+# garage: 200 s).
 gg_add_benchmark(bench_explore SOURCES bench_explore.cpp DEPS gg::explore gg::config
                  SMOKE_FILTER "BM_Explore/0/0")
 target_compile_definitions(bench_explore PRIVATE GG_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -19,16 +19,17 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// state.range(0): 0 railing room, 1 indoor corridors (the default world); range(1): gain
-// (0 graph, 1 unknown). 60 s of simulated time from the start, shadow gain on.
+// state.range(0): 0 railing room, 1 indoor corridors (the default world), 2 the garage; range(1):
+// gain (0 graph, 1 unknown). 60 s of simulated time from the start (the garage 200 s: by then
+// the robot climbs its first ramp, where the terrain evidence is busiest), shadow gain on.
 void BM_Explore(benchmark::State& state) {
-  const char* const worlds[] = {"railing_room", "indoor_corridors"};
+  const char* const worlds[] = {"railing_room", "indoor_corridors", "garage"};
   const std::string file =
       std::string(GG_CONFIGS_DIR) + "/explore/" + worlds[state.range(0)] + ".yaml";
   gg::config::ExploreFile f = gg::config::loadExploreFile(file);
   f.config.gain.method =
       state.range(1) == 0 ? gg::gain::GainMethod::kGraph : gg::gain::GainMethod::kUnknown;
-  f.config.loop.max_sim_time_s = 60.0;
+  f.config.loop.max_sim_time_s = state.range(0) == 2 ? 200.0 : 60.0;
   f.config.shadow_gain = true;
   const gg::world::GroundTruth truth = gg::config::loadWorld(f.world, f.overrides);
   double sim = 0.0, wall = 0.0;
@@ -60,6 +61,7 @@ BENCHMARK(BM_Explore)
     ->Args({0, 0})
     ->Args({0, 1})
     ->Args({1, 0})
+    ->Args({2, 0})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -85,6 +85,11 @@ bool lowerSideSeen(const TerrainEvidence& e, double cx, double cy, float pass, d
 // keeps its lowest return, as does a cell without such a run.
 double riserTop(const TerrainEvidence& e, const TerrainEvidence::Cell& c, double cx, double cy,
                 double max_step) {
+  // A run needs two adjacent return bins; without any pair the cell keeps its lowest return
+  // whatever its first bin: the common case, decided from the bits alone (the tile lookup and
+  // the division below were the hottest lines of evidenceVerdict, the loop's hottest function
+  // on the garage; BM_Explore/2/0: tree 114 -> 92.5 ms per iteration, medians of 3).
+  if ((c.hit_bins & (c.hit_bins >> 1)) == 0) return c.hit_min;
   const std::int64_t ix = e.index(cx), iy = e.index(cy);
   const double bin0 = e.binBottom(ix, iy, 0);
   if (std::isnan(bin0) || !(c.pass_min < c.hit_min + 1.0)) return c.hit_min;
