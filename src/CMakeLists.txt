@@ -95,7 +95,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hull_gain.cmake)
 gg_add_library(explore
   SOURCES explore/coverage_meter.cpp explore/explore_config.cpp explore/global_graph.cpp
           explore/robot_driver.cpp explore/frontiers.cpp explore/floor_edges.cpp explore/explorer.cpp
-          explore/explorer_run.cpp explore/explorer_frontiers.cpp
+          explore/explorer_run.cpp explore/explorer_frontiers.cpp explore/explorer_home.cpp
           explore/contact_sensing.cpp explore/frontier_target.cpp
           explore/relocation_attempts.cpp explore/explore_output.cpp explore/explore_rasters.cpp
           explore/graph_reach_meter.cpp
