@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 
@@ -232,6 +233,28 @@ ExplorationRRG::Extension ExplorationRRG::extend(ob::State* sample, ob::State* s
   return Extension::kAdded;
 }
 
+void ExplorationRRG::orderTies(const Node* from, std::vector<Node*>& nbrs) const {
+  // OMPL's GNAT returns neighbours by distance and those at equal distance by their address in
+  // its storage, which differs from run to run. The nodes extended from one parent all lie at
+  // exactly max_extension from it, so ties are common (230 in the first 30 s of wall time of a
+  // garage run), and a seed joins the first neighbour it reaches: the garage's Graph Gain seed 2
+  // gave three different graphs at iteration 907 in three runs of one binary. Equal distances
+  // now go by node index. The list is sorted by distance, so only runs of ties are reordered.
+  std::size_t first = 0;
+  double d_first = nbrs.empty() ? 0.0 : nodeDistance(from, nbrs[0]);
+  for (std::size_t i = 1; i <= nbrs.size(); ++i) {
+    const double d = i < nbrs.size() ? nodeDistance(from, nbrs[i]) : 0.0;
+    if (i < nbrs.size() && d == d_first) continue;
+    if (i - first > 1) {
+      std::sort(nbrs.begin() + static_cast<std::ptrdiff_t>(first),
+                nbrs.begin() + static_cast<std::ptrdiff_t>(i),
+                [](const Node* a, const Node* b) { return a->index < b->index; });
+    }
+    first = i;
+    d_first = d;
+  }
+}
+
 void ExplorationRRG::connectNeighbours(int idx) {
   // Goal mode's k-nearest connections are made when a solution is extracted (validatedPath).
   if (!exploring() && connection_radius_ <= 0.0) return;
@@ -244,6 +267,7 @@ void ExplorationRRG::connectNeighbours(int idx) {
     // DSVP's fixed radius: 3 x max_extension (3 m).
     nn_->nearestR(n, kDsvpConnectionFactor * max_ext_, nbrs);
   }
+  orderTies(n, nbrs);
   for (Node* m : nbrs) {
     if (m == n ||
         std::find(n->neighbours.begin(), n->neighbours.end(), m->index) != n->neighbours.end()) {
@@ -277,6 +301,7 @@ void ExplorationRRG::addKNearestCandidates(int idx) {
   std::vector<Node*>& nbrs = neighbour_scratch_;
   nbrs.clear();
   nn_->nearestK(n, static_cast<std::size_t>(k) + 1, nbrs);
+  orderTies(n, nbrs);
   const auto linked = [](const std::vector<int>& v, int j) {
     return std::find(v.begin(), v.end(), j) != v.end();
   };
@@ -309,6 +334,7 @@ void ExplorationRRG::reuseSeeds() {
     probe.position = p;
     std::vector<Node*> nbrs;
     nn_->nearestR(&probe, radius, nbrs);
+    orderTies(&probe, nbrs);
     // A seed where a node already stands (the robot stopped on a node of the previous graph,
     // which is now the root) would be a second node there, joined by a zero-length edge.
     if (std::any_of(nbrs.begin(), nbrs.end(),

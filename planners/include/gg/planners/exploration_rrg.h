@@ -293,6 +293,8 @@ class ExplorationRRG : public ompl::base::Planner {
   bool insideWindow(const Vec3& p) const;
   void sampleInWindow(ompl::base::State* out);
   double nodeDistance(const Node* a, const Node* b) const;
+  // Orders neighbours at equal distance from `from` by node index (see the definition).
+  void orderTies(const Node* from, std::vector<Node*>& nbrs) const;
   double edgeLength(const Node* a, const Node* b) const;
   std::vector<double> shortestCosts(std::vector<int>* previous, bool with_candidates,
                                     int stop_at) const;
