@@ -324,10 +324,15 @@ void writeSnapshot(const std::string& dir, const explore::SnapshotView& v,
          << (v.hull.passable(i) ? 1 : 0) << '\n';
   }
   writeFileAtomic(path("hull.csv"), hull.str());
-  io::writePng(path("map.png"), mapRaster(truth, floor, v.map, robot, storeys ? shown : -1));
-  for (std::size_t k = 0; storeys && k < floor.storeys.size(); ++k) {
-    io::writePng(path("map_storey_" + std::to_string(k) + ".png"),
-                 mapRaster(truth, floor, v.map, robot, static_cast<int>(k)));
+  if (!storeys) {
+    io::writePng(path("map.png"), mapRaster(truth, floor, v.map, robot));
+    return;
+  }
+  // Each storey's map once; map.png is the shown storey's.
+  for (std::size_t k = 0; k < floor.storeys.size(); ++k) {
+    const io::RgbImage img = mapRaster(truth, floor, v.map, robot, static_cast<int>(k));
+    io::writePng(path("map_storey_" + std::to_string(k) + ".png"), img);
+    if (static_cast<int>(k) == shown) io::writePng(path("map.png"), img);
   }
 }
 

@@ -14,15 +14,6 @@ namespace {
 
 using Column = world::FloorAnalysis::Column;
 
-// The reachable cell of storey `storey` in column `id`, or -1.
-std::int32_t storeyCell(const world::FloorAnalysis& floor, std::size_t id, int storey) {
-  if (floor.column_first.empty()) return -1;
-  for (std::int32_t c = floor.column_first[id]; c >= 0; c = floor.next_in_column[c]) {
-    if (floor.cells[c].storey == storey) return c;
-  }
-  return -1;
-}
-
 // Whether `storey` selects one storey's view: only in a world of several, and only a storey it has.
 bool onePerStorey(const world::FloorAnalysis& floor, int storey) {
   return floor.storeys.size() > 1 && storey >= 0 &&
@@ -48,7 +39,7 @@ io::RgbImage truthRaster(const world::GroundTruth& /*truth*/, const world::Floor
     for (int i = 0; i < floor.nx; ++i) {
       const std::size_t id = floor.index(i, j);
       const int row = floor.ny - 1 - j;
-      const bool reachable = one ? storeyCell(floor, id, storey) >= 0 : floor.reachable[id] != 0;
+      const bool reachable = one ? floor.storeyCell(id, storey) >= 0 : floor.reachable[id] != 0;
       const Column column = one ? floor.storey_columns[storey][id] : floor.columns[id];
       if (reachable) {
         img.set(i, row, 170, 220, 170);
@@ -74,7 +65,7 @@ io::RgbImage mapRaster(const world::GroundTruth& truth, const world::FloorAnalys
       // ground is the start's floor (the storey's mean ground).
       double ground = floor.start_ground_z;
       if (one) {
-        const std::int32_t c = storeyCell(floor, id, storey);
+        const std::int32_t c = floor.storeyCell(id, storey);
         ground = c >= 0 ? floor.cells[c].ground : floor.storeys[storey].mean_ground;
       } else if (std::isfinite(floor.ground[id])) {
         ground = floor.ground[id];

@@ -39,14 +39,7 @@ RgbImage renderTopView(const world::GroundTruth& truth, const world::FloorAnalys
       for (int i = 0; i < floor.nx; ++i) {
         const std::size_t id = floor.index(i, j);
         // One storey: the column's view; several: whether the column has a cell of this one.
-        bool reachable = floor.reachable[id] != 0;
-        if (panels > 1) {
-          reachable = false;
-          for (std::int32_t c = floor.column_first[id]; c >= 0 && !reachable;
-               c = floor.next_in_column[c]) {
-            reachable = floor.cells[c].storey == p;
-          }
-        }
+        const bool reachable = panels > 1 ? floor.storeyCell(id, p) >= 0 : floor.reachable[id] != 0;
         std::uint8_t r = 0, g = 0, b = 0;
         if (columns[id] == Column::kObstacle) {
           r = g = b = 70;

@@ -39,6 +39,14 @@ std::int32_t FloorAnalysis::cellAt(int i, int j, double g, double tolerance) con
   return best;
 }
 
+std::int32_t FloorAnalysis::storeyCell(std::size_t column, int storey) const {
+  if (column_first.empty()) return -1;
+  for (std::int32_t c = column_first[column]; c >= 0; c = next_in_column[c]) {
+    if (cells[c].storey == storey) return c;
+  }
+  return -1;
+}
+
 FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& robot) {
   robot.validate();
   const DenseGrid& grid = truth.grid();
@@ -206,11 +214,9 @@ FloorAnalysis analyzeFloor(const GroundTruth& truth, const map::RobotConfig& rob
       const std::size_t id = out.index(i, j);
       out.columns[id] = pictureClass(i, j, out.reachable[id] ? out.ground[id] : start_ground);
       for (std::size_t k = 0; k < out.storey_columns.size(); ++k) {
-        double level = out.storeys[k].mean_ground;
-        for (std::int32_t c = out.column_first[id]; c >= 0; c = out.next_in_column[c]) {
-          if (out.cells[c].storey == static_cast<int>(k)) level = out.cells[c].ground;
-        }
-        out.storey_columns[k][id] = pictureClass(i, j, level);
+        const std::int32_t c = out.storeyCell(id, static_cast<int>(k));
+        out.storey_columns[k][id] =
+            pictureClass(i, j, c >= 0 ? out.cells[c].ground : out.storeys[k].mean_ground);
       }
     }
   }

@@ -70,6 +70,9 @@ struct FloorAnalysis {
   /// The cell of column (i, j) whose ground is nearest `ground` and within `tolerance` of it, or
   /// -1 (outside the grid, no reachable cell there, or none near that height).
   std::int32_t cellAt(int i, int j, double ground, double tolerance) const;
+  /// The cell of storey `storey` in column `column` (an index()), or -1: a storey holds at most
+  /// one cell per column.
+  std::int32_t storeyCell(std::size_t column, int storey) const;
 };
 
 /// Flood-fills the floor that the robot's centre can reach from the start pose, on every storey
